@@ -1,0 +1,6 @@
+add_subdirectory(image)
+add_subdirectory(case)
+add_subdirectory(compare)
+add_subdirectory(backends)
+add_subdirectory(report)
+add_subdirectory(cli)

@@ -1,0 +1,43 @@
+// One interface for every way of turning a Scene into an Image (DESIGN.md "backends/").
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "reference_impl/image.h"
+#include "reference_impl/scene.h"
+
+namespace glc {
+
+// A render that could not produce an image, told apart by kind so reports can order statuses
+// (piglit: pass < warn < fail < timeout < crash; dEQP: NOT_SUPPORTED is its own status).
+struct RenderFailure {
+  enum class Kind { not_supported, gl_error, compile_error, crash, timeout, other } kind;
+  std::string message;  // e.g. "glLightfv: GL_INVALID_VALUE", a shader log, the child's stderr
+};
+
+struct RenderResult {
+  std::optional<Image> image;            // set on success
+  std::optional<RenderFailure> failure;  // set otherwise
+  std::string renderer;                  // GL_RENDERER, or "glconform reference (double)"
+  std::string version;                   // GL_VERSION, or the glconform version
+  double seconds = 0;                    // wall time of the render itself
+};
+
+class Backend {
+ public:
+  virtual ~Backend() = default;
+  virtual std::string name() const = 0;  // as in CASE_FORMAT.md: reference, osmesa, glsl-phong...
+  virtual RenderResult render(const Scene& scene) = 0;
+};
+
+// Every backend name CASE_FORMAT.md lists, in report order; `glsl:VERT,FRAG` is parsed apart.
+const std::vector<std::string>& known_backend_names();
+
+// nullptr when the name is unknown. Mesa backends render in-process here; isolation in a child
+// process is layered on top by isolated_render.h.
+std::unique_ptr<Backend> make_backend(const std::string& name);
+
+}  // namespace glc

@@ -1,0 +1,1 @@
+glc_folder_library(glc_case LINK glc_reference yaml-cpp)

@@ -1,0 +1,29 @@
+// The `expect:` block of a case: what must agree with what, and how closely (CASE_FORMAT.md).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace glc {
+
+struct Comparison {
+  std::string expected = "reference";
+  std::string actual;
+  int threshold = 1;  // per-channel LSB
+  int edge = 1;       // position-deviation excuse radius on edge pixels, in pixels
+};
+
+struct KnownDeviation {
+  std::string backend;
+  std::string reason;
+  std::string evidence;
+};
+
+struct Expectations {
+  bool explicit_compare = false;  // false: default comparisons apply
+  std::vector<Comparison> compare;
+  std::vector<KnownDeviation> known_deviations;
+  std::vector<std::string> require;  // e.g. glsl-120
+};
+
+}  // namespace glc

@@ -1,0 +1,62 @@
+#include "harness/cli/cli.h"
+
+#include <cstdio>
+#include <string_view>
+
+namespace glc {
+namespace {
+
+struct Command {
+  std::string_view name;
+  int (*run)(const Args&);
+  std::string_view usage;
+};
+
+constexpr Command kCommands[] = {
+    {"run", cmd_run,
+     "run [PATHS...] [--backends A,B] [--out DIR] [--junit FILE] [-j N] [--shard I/N] "
+     "[--filter RE]\n      render and compare every case; exit 0 pass, 1 fail, 2 bad input"},
+    {"render", cmd_render, "render CASE --backend B -o OUT.png\n      one case, one backend"},
+    {"diff", cmd_diff,
+     "diff A.png B.png [--threshold N] [--edge N] [-o HEAT.png]\n      compare two images "
+     "(exit 0 pass, 1 warn, 2 fail, 3 size mismatch, 4 file error)"},
+    {"goldens", cmd_goldens, "goldens --check | --update\n      reference images vs goldens/"},
+    {"grade", cmd_grade,
+     "grade SUBMISSIONS --rubric R --out DIR [-j N]\n      one report per student, a class CSV"},
+    {"bench", cmd_bench, "bench [...]\n      speed vs accuracy sweep, CSV"},
+    {"view", cmd_view, "view CASE\n      interactive window, reloads the case on save"},
+};
+
+void print_usage(std::FILE* out) {
+  std::fprintf(out,
+               "glconform: conformance harness for OpenGL 2.1 fixed-function lighting\n\n"
+               "usage: glconform <command> [options]\n\n");
+  for (const Command& c : kCommands)
+    std::fprintf(out, "  %.*s\n", static_cast<int>(c.usage.size()), c.usage.data());
+  std::fprintf(out, "\n  --help       this text\n  --version    print the version\n");
+}
+
+}  // namespace
+
+int cli_main(int argc, char** argv) {
+  if (argc < 2) {
+    print_usage(stderr);
+    return 2;
+  }
+  const std::string_view first = argv[1];
+  if (first == "--help" || first == "-h" || first == "help") {
+    print_usage(stdout);
+    return 0;
+  }
+  if (first == "--version") {
+    std::printf("glconform %s\n", GLC_VERSION);
+    return 0;
+  }
+  Args args(argv + 2, argv + argc);
+  for (const Command& c : kCommands)
+    if (c.name == first) return c.run(args);
+  std::fprintf(stderr, "glconform: unknown command '%s' (try --help)\n", argv[1]);
+  return 2;
+}
+
+}  // namespace glc

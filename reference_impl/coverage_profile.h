@@ -1,0 +1,20 @@
+// Which pixels a triangle covers, as a parameter (DESIGN.md stage 7). The spec (3.5.1) requires
+// only that shared edges produce each fragment once; drivers choose the tie rule and the
+// sub-pixel grid. Profiles here reproduce the drivers measured in MESA_NOTES.md.
+#pragma once
+
+namespace glc {
+
+struct CoverageProfile {
+  // Sub-pixel bits used to snap window x and y (applied to x - 1/2, y - 1/2 in llvmpipe);
+  // 0 means no snapping (exact evaluation).
+  int subpixel_bits = 8;
+  bool snap_at_pixel_centre_offset = true;  // snap (x - 1/2, y - 1/2) rather than (x, y)
+  // Tie rule for a pixel centre exactly on an edge, in GL's y-up window frame.
+  enum class FillRule { bottom_left, bottom_right } fill_rule = FillRule::bottom_left;
+
+  static CoverageProfile llvmpipe() { return {}; }
+  static CoverageProfile softpipe() { return {0, false, FillRule::bottom_right}; }
+};
+
+}  // namespace glc

@@ -1,0 +1,52 @@
+# Shared by tools/conform and tools/test: install missing Debian packages (as root), configure
+# and build into build/. Sourced, not run. Idempotent: a second run only rebuilds what changed.
+set -euo pipefail
+
+GLC_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+GLC_BUILD="$GLC_ROOT/build"
+
+# Build tools and libraries, plus the run-time pieces that are not pulled in by the -dev
+# packages: libgl1-mesa-dri (llvmpipe/softpipe for EGL), openimageio-tools (idiff, used to
+# cross-check the comparer), xvfb + xauth (GLFW needs an X display), chromium (the HTML report
+# is checked in a headless browser).
+GLC_PACKAGES=(cmake ninja-build g++ pkg-config
+  libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libglfw3-dev
+  libopenimageio-dev openimageio-tools libglm-dev catch2 libyaml-cpp-dev
+  xvfb xauth chromium)
+
+glc_missing_packages() {
+  local missing=() p
+  for p in "${GLC_PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" ||
+      missing+=("$p")
+  done
+  echo "${missing[@]:-}"
+}
+
+glc_install_packages() {
+  local missing
+  missing=$(glc_missing_packages)
+  [ -z "$missing" ] && return 0
+  if [ "$(id -u)" != 0 ]; then
+    echo "glconform needs these Debian packages; run as root:" >&2
+    echo "  apt-get install -y $missing" >&2
+    exit 2
+  fi
+  echo "== installing: $missing"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  # shellcheck disable=SC2086
+  apt-get install -y -qq --no-install-recommends $missing
+}
+
+glc_build() {
+  local generator=()
+  command -v ninja >/dev/null && generator=(-G Ninja)
+  if [ ! -f "$GLC_BUILD/CMakeCache.txt" ]; then
+    cmake -S "$GLC_ROOT" -B "$GLC_BUILD" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo
+  fi
+  cmake --build "$GLC_BUILD" --parallel "$(nproc)"
+}
+
+glc_install_packages
+glc_build
