@@ -1,4 +1,5 @@
 #include "harness/backends/backend.h"
+#include "harness/backends/reference_backend.h"
 
 namespace glc {
 
@@ -10,6 +11,9 @@ const std::vector<std::string>& known_backend_names() {
   return names;
 }
 
-std::unique_ptr<Backend> make_backend(const std::string&) { return nullptr; }
+std::unique_ptr<Backend> make_backend(const std::string& name) {
+  if (is_reference_backend(name)) return make_reference_backend(name);
+  return nullptr;
+}
 
 }  // namespace glc

@@ -1,0 +1,20 @@
+// The CPU reference as a Backend: reference, reference-phong, reference-float,
+// reference-phong-float (CASE_FORMAT.md), with a coverage profile so that the reference can
+// match each Mesa driver's coverage rules (llvmpipe by default, softpipe for osmesa-softpipe).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "harness/backends/backend.h"
+#include "reference_impl/coverage_profile.h"
+
+namespace glc {
+
+bool is_reference_backend(const std::string& name);
+
+// nullptr unless is_reference_backend(name).
+std::unique_ptr<Backend> make_reference_backend(
+    const std::string& name, CoverageProfile profile = CoverageProfile::llvmpipe());
+
+}  // namespace glc

@@ -1,0 +1,26 @@
+// PNG reading and writing through OpenImageIO. Files are top row first (CASE_FORMAT.md
+// "Images"); Image is in GL window order, so rows are flipped here and nowhere else. Alpha is
+// kept unassociated so bytes round-trip exactly (MESA_NOTES.md "Libraries").
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "reference_impl/image.h"
+
+namespace glc {
+
+// Writes the RGBA8 pixels atomically (a temporary file beside `path`, then rename). Throws
+// std::runtime_error with the path and OpenImageIO's message on failure.
+void write_png(const std::string& path, const Image& image);
+
+// Writes a one-channel mask (0/1 values scaled to 0/255), GL window order in, top row first out.
+void write_mask_png(const std::string& path, int width, int height,
+                    const std::vector<std::uint8_t>& mask);
+
+// Reads any RGBA/RGB/grey 8-bit PNG into an Image (missing channels: grey replicated, alpha
+// 255). Throws std::runtime_error on a missing or unreadable file.
+Image read_png(const std::string& path);
+
+}  // namespace glc
