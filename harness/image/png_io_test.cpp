@@ -1,0 +1,56 @@
+#include "harness/image/png_io.h"
+
+#include <OpenImageIO/imageio.h>
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+namespace {
+
+std::string temp_path(const char* name) {
+  return (std::filesystem::temp_directory_path() / name).string();
+}
+
+}  // namespace
+
+TEST_CASE("PNG round trip keeps every byte, alpha unassociated", "[png]") {
+  glc::Image image(5, 3);
+  for (std::size_t i = 0; i < image.rgba8.size(); ++i)
+    image.rgba8[i] = static_cast<std::uint8_t>((i * 37 + 11) % 256);
+  image.pixel(1, 1)[3] = 0;  // colour under zero alpha must survive (no premultiplication)
+  image.pixel(1, 1)[0] = 200;
+  const std::string path = temp_path("glc_png_roundtrip.png");
+  glc::write_png(path, image);
+  const glc::Image back = glc::read_png(path);
+  REQUIRE(back.width == 5);
+  REQUIRE(back.height == 3);
+  CHECK(back.rgba8 == image.rgba8);
+}
+
+TEST_CASE("PNG files are top row first; Image is GL order (y up)", "[png]") {
+  glc::Image image(1, 2);
+  image.pixel(0, 0)[3] = image.pixel(0, 1)[3] = 255;  // opaque: no alpha handling involved
+  image.pixel(0, 0)[0] = 10;   // bottom row in GL
+  image.pixel(0, 1)[0] = 250;  // top row in GL
+  const std::string path = temp_path("glc_png_order.png");
+  glc::write_png(path, image);
+  auto in = OIIO::ImageInput::open(path);
+  REQUIRE(in);
+  std::uint8_t rows[8];
+  REQUIRE(in->read_image(0, 0, 0, 4, OIIO::TypeDesc::UINT8, rows));
+  CHECK(int(rows[0]) == 250);  // the file's first row is GL's top row
+  CHECK(int(rows[4]) == 10);
+}
+
+TEST_CASE("Reading a missing PNG throws with the path", "[png]") {
+  REQUIRE_THROWS_WITH(glc::read_png("/nonexistent/none.png"),
+                      Catch::Matchers::Contains("/nonexistent/none.png"));
+}
+
+TEST_CASE("A failed write leaves no file behind", "[png]") {
+  glc::Image empty;
+  const std::string path = temp_path("glc_png_never.png");
+  std::filesystem::remove(path);
+  REQUIRE_THROWS(glc::write_png(path, empty));
+  CHECK_FALSE(std::filesystem::exists(path));
+}
