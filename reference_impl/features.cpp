@@ -39,9 +39,14 @@ Features features_of(const FixedFunctionState& s) {
     if (!l.enabled) continue;
     const auto bit = static_cast<std::uint8_t>(1u << i);
     f.enabled_lights |= bit;
-    if (!l.positional()) continue;  // spot and attenuation apply to positional lights only
-    f.positional_lights |= bit;
+    // Spec 2.14.1 defines spot_i from the cutoff alone (1 when c_rli = 180), whatever P_pli's
+    // w, and for w = 0 gives P_pli V a value (the P1P2 rule for a point at infinity); att_i
+    // alone is "1.0 otherwise" for w = 0. So a directional light can be a spotlight, with a
+    // factor that is the same at every vertex. Mesa's ffvertex_prog.c computes the spot factor
+    // only for positional lights, which is a deviation from the spec.
     if (l.spot_cutoff != 180.0) f.spot_lights |= bit;
+    if (!l.positional()) continue;
+    f.positional_lights |= bit;
     if (l.constant_attenuation != 1.0 || l.linear_attenuation != 0.0 ||
         l.quadratic_attenuation != 0.0)
       f.attenuated_lights |= bit;

@@ -5,14 +5,12 @@
 
 #include <glm/glm.hpp>
 
+#include "reference_impl/geometry.h"
 #include "reference_impl/scene.h"
 
 namespace glc {
 
-template <typename Real>
-using RVec3 = glm::vec<3, Real, glm::defaultp>;
-template <typename Real>
-using RVec4 = glm::vec<4, Real, glm::defaultp>;
+// RVec3<Real> and RVec4<Real> are declared in geometry.h.
 
 // A vertex after the vertex stage (spec 2.11.3): eye-space position and normal, and clip-space
 // position for the later stages.
@@ -26,8 +24,12 @@ struct EyeVertex {
 };
 
 // The lit colours of one vertex (spec 2.14.1, 2.14.2): front and back, primary and secondary.
-// Without lighting the primary colours are the current colour and the secondary are zero
-// (spec 2.14: "the colour is the current colour").
+// Without lighting the primary colours are the current colour and the secondary are (0,0,0,1),
+// the default current secondary colour (spec 2.14, table 6.5). With lighting the secondary
+// colour is (0,0,0,1) unless separate specular is on; its alpha is always 1 (spec 2.14.1), and
+// colour sum ignores it (spec 3.9). All four are clamped to [0, 1] (spec 2.14.6). Without
+// two-sided lighting the back colours equal the front ones (spec 2.14.1: the front colour is
+// used for every polygon), so the rasterizer may select by facing unconditionally.
 template <typename Real>
 struct LitColors {
   RVec4<Real> front_primary;

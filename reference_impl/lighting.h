@@ -1,0 +1,97 @@
+// The lighting equation of OpenGL 2.1 (spec 2.14.1, 2.14.2, 2.14.3, 2.14.6) as per-draw data plus
+// one evaluation function chosen per draw from the draw's features, in the spirit of Mesa's
+// ffvertex_prog.c state key: only enabled lights are in the loop, spot and attenuation terms run
+// only for the lights that have them, and two-sided lighting, the local viewer, separate
+// specular and the reflection specular model are compile-time choices of the evaluator.
+//
+// Symbols follow the spec: V the vertex, n its normal, P_pli the light position, VP_pli the unit
+// vector from V to it, h_i the half vector, att_i attenuation, spot_i the spotlight factor, f_i
+// the specular switch; materials a_cm, d_cm, s_cm, e_cm, s_rm; light colours a_cli, d_cli, s_cli;
+// the light model's ambient a_cs.
+//
+// Where the spec leaves a value undefined, the value chosen is defined here and the result is
+// flagged (LitColors::undefined) so that a comparer can exclude it; no NaN reaches a colour:
+// - VP_pli for a positional light exactly at the vertex (spec 2.14.1 gives P1P2 no value for
+//   coincident points): the zero vector, so n . VP_pli = 0 and the light adds only ambient.
+// - the half vector h_i = 0 (VP_pli = -VP_e): n . h_i is taken as 0.
+// - 0^0 in (n . h_i)^s_rm with s_rm = 0 (and in spot_i with spot exponent 0): 1, as C's pow.
+// - att_i with a zero denominator (all three factors 0, or only k0 = 0 at distance 0): 1.
+// - a zero spot direction: P_pli V . s_dli is taken as 0.
+// - a zero-length normal under GL_NORMALIZE, or a singular modelview (vertex_stage.h).
+#pragma once
+
+#include <array>
+
+#include "reference_impl/geometry.h"
+#include "reference_impl/scene.h"
+#include "reference_impl/shading_interface.h"
+#include "reference_impl/vertex_stage.h"
+
+namespace glc {
+
+// One enabled light, in eye coordinates, with what the equation needs precomputed per draw.
+template <typename Real>
+struct LightSource {
+  RVec3<Real> a_cli{Real(0)}, d_cli{Real(0)}, s_cli{Real(0)};
+  Point<Real> P_pli{RVec4<Real>(0, 0, 1, 0)};
+  bool positional = false;  // P_pli's w != 0: VP_pli, att_i and spot's P_pli V vary per vertex
+  // Directional light: VP_pli is constant (spec 2.14.1, the P1P2 rule for w = 0).
+  RVec3<Real> VP_directional{Real(0), Real(0), Real(1)};
+  bool attenuated = false;  // (k0, k1, k2) != (1, 0, 0) and positional
+  Real k0 = Real(1), k1 = Real(0), k2 = Real(0);
+  bool spot = false;  // spot_cutoff != 180
+  RVec3<Real> s_dli{Real(0), Real(0), Real(-1)};  // unit spot direction, eye coordinates
+  Real s_rli = Real(0);                          // spot exponent
+  Real cos_c_rli = Real(-1);                     // cos(spot cutoff)
+  bool spot_direction_zero = false;
+  // For a directional light att_i * spot_i is the same at every vertex; computed once.
+  Real directional_att_spot = Real(1);
+  bool directional_undefined = false;
+};
+
+// A material as the equation reads it (spec 2.14.1, table 2.9): colours without the light.
+template <typename Real>
+struct MaterialTerms {
+  RVec4<Real> a_cm, d_cm, s_cm, e_cm;
+  Real s_rm = Real(0);
+};
+
+template <typename Real>
+struct LightingSetup;
+
+template <typename Real>
+using LightingFunction = LitColors<Real> (*)(const LightingSetup<Real>&, const RVec4<Real>& V,
+                                             const RVec3<Real>& n, const RVec4<Real>& color);
+
+template <typename Real>
+struct LightingSetup {
+  std::array<LightSource<Real>, kMaxLights> lights{};  // the enabled ones, in index order
+  int light_count = 0;
+  MaterialTerms<Real> front, back;
+  RVec4<Real> a_cs{Real(0)};
+  bool color_material = false;
+  ColorMaterial color_material_state;
+  LightingFunction<Real> evaluate = nullptr;  // chosen from the features
+};
+
+template <typename Real>
+struct DrawSetup {
+  Features features;
+  VertexTransform<Real> vertex;
+  LightingSetup<Real> lighting;
+};
+
+// spot_i of spec 2.14.1 for a given P_pli V . s_dli (before clamping):
+//   (P_pli V . s_dli)^s_rli when that is >= cos(c_rli) (inside includes the edge), else 0;
+//   1 when the cutoff is 180 (the caller does not call this then).
+template <typename Real>
+Real spot_factor(Real PV_dot_s, Real cos_c_rli, Real s_rli, bool& undefined);
+
+// att_i of spec 2.14.1 for a positional light at distance ||VP_pli||.
+template <typename Real>
+Real attenuation_factor(Real distance, Real k0, Real k1, Real k2, bool& undefined);
+
+// cos of an angle in degrees, exact at 0 and 90, where the spot test compares with equality.
+double cos_degrees(double degrees);
+
+}  // namespace glc

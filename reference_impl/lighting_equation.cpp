@@ -1,0 +1,222 @@
+// The lighting equation of spec 2.14.1, per vertex (or per fragment for Phong shading):
+//   c = e_cm + a_cm * a_cs
+//       + sum_i att_i spot_i [a_cm * a_cli + (n (.) VP_pli) d_cm * d_cli
+//                             + f_i (n (.) h_i)^s_rm s_cm * s_cli]
+// with (.) the dot product clamped at 0. Compile-time flags remove the terms a draw does not use.
+#include "reference_impl/lighting_equation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace glc {
+namespace {
+
+template <typename Real>
+RVec3<Real> rgb(const RVec4<Real>& c) {
+  return RVec3<Real>(c);
+}
+
+template <typename Real>
+Real clamped_dot(const RVec3<Real>& a, const RVec3<Real>& b) {
+  return std::max(glm::dot(a, b), Real(0));
+}
+
+// Spec 2.14.3: with GL_COLOR_MATERIAL the current colour replaces the material properties the
+// mode names, for the faces the face names.
+template <typename Real>
+MaterialTerms<Real> material_at_vertex(const LightingSetup<Real>& s, const MaterialTerms<Real>& m,
+                                       Face face, const RVec4<Real>& color) {
+  const Face tracked = s.color_material_state.face;
+  if (!s.color_material || (tracked != Face::front_and_back && tracked != face)) return m;
+  MaterialTerms<Real> out = m;
+  switch (s.color_material_state.mode) {
+    case ColorMaterialMode::emission: out.e_cm = color; break;
+    case ColorMaterialMode::ambient: out.a_cm = color; break;
+    case ColorMaterialMode::diffuse: out.d_cm = color; break;
+    case ColorMaterialMode::specular: out.s_cm = color; break;
+    case ColorMaterialMode::ambient_and_diffuse: out.a_cm = out.d_cm = color; break;
+  }
+  return out;
+}
+
+// What one light contributes at one vertex, independent of the face: VP_pli and att_i spot_i.
+template <typename Real>
+struct LightAtVertex {
+  RVec3<Real> VP_pli;
+  Real att_spot;
+  bool undefined;
+};
+
+template <typename Real>
+LightAtVertex<Real> light_at_vertex(const LightSource<Real>& L, const Point<Real>& V) {
+  if (!L.positional) return {L.VP_directional, L.directional_att_spot, L.directional_undefined};
+  const Direction<Real> VP = direction_between(V, L.P_pli);
+  LightAtVertex<Real> out{VP.unit, Real(1), !VP.defined};
+  if (L.attenuated) out.att_spot = attenuation_factor(VP.distance, L.k0, L.k1, L.k2, out.undefined);
+  // P_pli V, from the light to the vertex, is -VP_pli.
+  if (L.spot)
+    out.att_spot *= spot_factor(glm::dot(-VP.unit, L.s_dli), L.cos_c_rli, L.s_rli, out.undefined);
+  return out;
+}
+
+// Spec 2.14.1: h_i = VP_pli + VP_e, VP_e = (0, 0, 1) for an infinite viewer or the unit vector
+// from V to the eye for a local one; only its direction matters (n (.) h_i uses the unit h_i).
+template <typename Real>
+RVec3<Real> unit_half_vector(const RVec3<Real>& VP_pli, const RVec3<Real>& VP_e, bool& zero) {
+  const RVec3<Real> h = VP_pli + VP_e;
+  const Real length = glm::length(h);
+  zero = !(length > Real(0));
+  return zero ? RVec3<Real>(Real(0)) : h / length;
+}
+
+// s^e with the spec's undefined 0^0 given C's value 1 and reported.
+template <typename Real>
+Real power(Real base, Real exponent, bool& zero_to_zero) {
+  zero_to_zero = base == Real(0) && exponent == Real(0);
+  return zero_to_zero ? Real(1) : std::pow(base, exponent);
+}
+
+template <typename Real>
+struct FaceSum {
+  RVec3<Real> primary;
+  RVec3<Real> secondary{Real(0)};
+};
+
+// One light's terms for one face (normal n), added to sum. kReflection selects (R (.) VP_e)^s_rm
+// with R = 2 n (n . VP_pli) - VP_pli in place of GL's (n (.) h_i)^s_rm.
+template <typename Real, bool kSeparateSpecular, bool kReflection>
+void add_light(FaceSum<Real>& sum, const MaterialTerms<Real>& m, const LightSource<Real>& L,
+               const LightAtVertex<Real>& lv, const RVec3<Real>& n, const RVec3<Real>& VP_e,
+               bool& undefined) {
+  const Real n_dot_VP = clamped_dot(n, lv.VP_pli);
+  RVec3<Real> c = rgb(m.a_cm) * L.a_cli + n_dot_VP * rgb(m.d_cm) * L.d_cli;
+  RVec3<Real> specular(Real(0));
+  const RVec3<Real> s_cm_s_cli = rgb(m.s_cm) * L.s_cli;
+  // f_i = 1 when n (.) VP_pli != 0, else 0 (spec 2.14.1).
+  if (n_dot_VP != Real(0) && s_cm_s_cli != RVec3<Real>(Real(0))) {
+    bool degenerate = false;
+    Real base;
+    if constexpr (kReflection) {
+      const RVec3<Real> R = Real(2) * n * glm::dot(n, lv.VP_pli) - lv.VP_pli;
+      base = clamped_dot(R, VP_e);
+    } else {
+      base = clamped_dot(n, unit_half_vector(lv.VP_pli, VP_e, degenerate));
+    }
+    bool zero_to_zero = false;
+    specular = power(base, m.s_rm, zero_to_zero) * s_cm_s_cli;
+    undefined = undefined || degenerate || zero_to_zero;
+  }
+  if constexpr (kSeparateSpecular) {
+    sum.primary += lv.att_spot * c;
+    sum.secondary += lv.att_spot * specular;
+  } else {
+    sum.primary += lv.att_spot * (c + specular);
+  }
+}
+
+// Spec 2.14.6: colours are clamped to [0, 1]. A NaN (only possible from non-finite input)
+// becomes 0 and marks the result undefined.
+template <typename Real>
+Real clamp01(Real x, bool& undefined) {
+  if (std::isnan(x)) {
+    undefined = true;
+    return Real(0);
+  }
+  return std::clamp(x, Real(0), Real(1));
+}
+
+template <typename Real>
+RVec4<Real> clamp_color(const RVec3<Real>& c, Real alpha, bool& undefined) {
+  return {clamp01(c.r, undefined), clamp01(c.g, undefined), clamp01(c.b, undefined),
+          clamp01(alpha, undefined)};
+}
+
+template <typename Real>
+FaceSum<Real> emission_and_scene_ambient(const MaterialTerms<Real>& m, const RVec4<Real>& a_cs) {
+  return {rgb(m.e_cm) + rgb(m.a_cm) * rgb(a_cs)};
+}
+
+template <typename Real, bool kTwoSide, bool kLocalViewer, bool kSeparateSpecular, bool kReflection>
+LitColors<Real> lit(const LightingSetup<Real>& s, const RVec4<Real>& eye_position,
+                    const RVec3<Real>& n, const RVec4<Real>& color) {
+  bool undefined = false;
+  const Point<Real> V{eye_position};
+  const MaterialTerms<Real> front = material_at_vertex(s, s.front, Face::front, color);
+  const MaterialTerms<Real> back =
+      kTwoSide ? material_at_vertex(s, s.back, Face::back, color) : front;
+  RVec3<Real> VP_e(Real(0), Real(0), Real(1));
+  if constexpr (kLocalViewer) {
+    const Direction<Real> to_eye = direction_between(V, Point<Real>{RVec4<Real>(0, 0, 0, 1)});
+    VP_e = to_eye.unit;
+    undefined = !to_eye.defined;
+  }
+  FaceSum<Real> front_sum = emission_and_scene_ambient(front, s.a_cs);
+  FaceSum<Real> back_sum = emission_and_scene_ambient(back, s.a_cs);
+  for (int i = 0; i < s.light_count; ++i) {
+    const LightSource<Real>& L = s.lights[i];
+    const LightAtVertex<Real> lv = light_at_vertex(L, V);
+    undefined = undefined || lv.undefined;
+    if (lv.att_spot == Real(0)) continue;  // outside the cone or attenuated to nothing
+    add_light<Real, kSeparateSpecular, kReflection>(front_sum, front, L, lv, n, VP_e, undefined);
+    // Spec 2.14.1: the back colour uses the back material and the normal -n.
+    if constexpr (kTwoSide)
+      add_light<Real, kSeparateSpecular, kReflection>(back_sum, back, L, lv, -n, VP_e, undefined);
+  }
+  // Spec 2.14.1: the alpha of the lit colour is the diffuse material's; c_sec's alpha is 1.
+  LitColors<Real> out;
+  out.front_primary = clamp_color(front_sum.primary, front.d_cm.a, undefined);
+  out.front_secondary = clamp_color(front_sum.secondary, Real(1), undefined);
+  if constexpr (kTwoSide) {
+    out.back_primary = clamp_color(back_sum.primary, back.d_cm.a, undefined);
+    out.back_secondary = clamp_color(back_sum.secondary, Real(1), undefined);
+  } else {
+    out.back_primary = out.front_primary;
+    out.back_secondary = out.front_secondary;
+  }
+  out.undefined = undefined;
+  return out;
+}
+
+// Spec 2.14: with lighting disabled the colour is the current colour (clamped, 2.14.6), and the
+// secondary colour the current secondary colour, (0, 0, 0, 1) by default (table 6.5).
+template <typename Real>
+LitColors<Real> unlit(const LightingSetup<Real>&, const RVec4<Real>&, const RVec3<Real>&,
+                      const RVec4<Real>& color) {
+  LitColors<Real> out;
+  out.front_primary = clamp_color(rgb(color), color.a, out.undefined);
+  out.front_secondary = RVec4<Real>(0, 0, 0, 1);
+  out.back_primary = out.front_primary;
+  out.back_secondary = out.front_secondary;
+  return out;
+}
+
+// The key: bit 0 two-sided, 1 local viewer, 2 separate specular, 3 reflection specular.
+template <typename Real, std::size_t kKey>
+LitColors<Real> lit_for_key(const LightingSetup<Real>& s, const RVec4<Real>& V,
+                            const RVec3<Real>& n, const RVec4<Real>& color) {
+  return lit<Real, (kKey & 1) != 0, (kKey & 2) != 0, (kKey & 4) != 0, (kKey & 8) != 0>(s, V, n,
+                                                                                     color);
+}
+
+template <typename Real, std::size_t... kKeys>
+constexpr std::array<LightingFunction<Real>, sizeof...(kKeys)> lit_table(
+    std::index_sequence<kKeys...>) {
+  return {&lit_for_key<Real, kKeys>...};
+}
+
+}  // namespace
+
+template <typename Real>
+LightingFunction<Real> lighting_function_for(const Features& f) {
+  if (!f.lighting) return &unlit<Real>;
+  static constexpr auto table = lit_table<Real>(std::make_index_sequence<16>());
+  const std::size_t key = (f.two_side ? 1u : 0u) | (f.local_viewer ? 2u : 0u) |
+                          (f.separate_specular ? 4u : 0u) | (f.reflection_specular ? 8u : 0u);
+  return table[key];
+}
+
+template LightingFunction<float> lighting_function_for<float>(const Features&);
+template LightingFunction<double> lighting_function_for<double>(const Features&);
+
+}  // namespace glc
