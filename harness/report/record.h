@@ -1,0 +1,64 @@
+// What a run produced, as plain data every report writer reads (JSON, JUnit, HTML, terminal).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "harness/compare/compare.h"
+#include "harness/report/status.h"
+
+namespace glc {
+
+// The case a record belongs to, with what makes its numbers traceable: the file, its tags and
+// the features (with spec sections) its Scene uses.
+struct CaseInfo {
+  std::string name;  // e.g. spot/edge_of_cone
+  std::string path;  // the case file as given on the command line or found under cases/
+  std::string description;
+  std::vector<std::string> tags;      // folder name first
+  std::vector<std::string> features;  // feature_labels() of the Scene
+  std::string folder() const;         // the part of name before the last '/', or "cases"
+};
+
+// One rendered image: which variant, what GL said it was, how long it took, where it is.
+struct RenderInfo {
+  std::string variant;  // backend name, with the coverage profile when it is not llvmpipe
+  std::string renderer;
+  std::string version;
+  double seconds = 0;
+  std::string image;    // PNG path relative to the report directory; empty without an image
+  std::string failure;  // why no image was produced
+};
+
+struct ComparisonRecord {
+  CaseInfo case_info;
+  Tolerance tolerance;
+  Status status = Status::skip;
+  std::string message;  // one line: statistics, the failure, or the deviation's reason
+  bool compared = false;  // false when a render failed or the sizes differ
+  CompareStats stats;
+  RenderInfo expected;
+  RenderInfo actual;
+  double compare_seconds = 0;
+  std::string heatmap;  // PNG paths relative to the report directory
+  std::string error_mask;
+  std::string deviation_reason;  // set when the case records a known deviation for `actual`
+  std::string deviation_evidence;
+
+  std::string pair() const { return expected.variant + " vs " + actual.variant; }
+};
+
+struct RunReport {
+  std::string out_dir;      // where report.html and results.json live
+  std::string command;      // the command line, for reproduction
+  std::string started_utc;  // ISO 8601
+  bool complete = false;    // false while running, and in a report left by an interrupted run
+  int cases_total = 0;
+  int cases_done = 0;
+  double elapsed_seconds = 0;
+  std::vector<ComparisonRecord> records;
+
+  bool any_run_failure() const;
+};
+
+}  // namespace glc
