@@ -1,0 +1,9 @@
+# Proves the global ambient a_cs multiplies the material ambient a_cm (spec 2.14.1): a_cs =
+# (1, 0.6, 0.2), default a_cm = 0.2, no light: (0.2, 0.12, 0.04) = (51, 31, 10) everywhere.
+description: A coloured global ambient scaled by the default material ambient (51, 31, 10).
+size: [64, 64]
+light_model:
+  ambient: [1, 0.6, 0.2, 1]
+enable: [lighting]
+draws:
+  - mesh: {grid: {n: 1, size: 2}}

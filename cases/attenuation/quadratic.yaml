@@ -1,0 +1,11 @@
+# Proves quadratic attenuation att = 1 / (k2 d^2) (spec 2.14.1, k0 = 0, k2 = 1): at the centre
+# d = 1, 214; at the corners att * n . VP = 1 / (3 sqrt(3)), 0.04 + 0.8 * 0.192 = 0.194 (49).
+description: Quadratic attenuation 1 / d^2 of a light at height 1 over a quad.
+lights:
+  - index: 0
+    position: [0, 0, 1, 1]
+    constant_attenuation: 0
+    quadratic_attenuation: 1
+enable: [lighting]
+draws:
+  - mesh: {grid: {n: 16, size: 2}}

@@ -1,0 +1,11 @@
+# Proves Lambert's term (n . VP) d_cm d_cli on a sphere over the 0.04 ambient floor: bright where
+# the normal faces the light, falling to the ambient floor (10) at the terminator (spec 2.14.1).
+description: A default-material sphere lit by a directional light from the upper right front.
+projection:
+  ortho: {left: -1.25, right: 1.25, bottom: -1.25, top: 1.25, near: -2, far: 2}
+lights:
+  - index: 0
+    position: [1, 1, 1, 0]
+enable: [lighting, depth_test]
+draws:
+  - mesh: {sphere: {radius: 1, slices: 32, stacks: 16}}

@@ -1,0 +1,21 @@
+# Shows what the course's (r . v)^s Phong specular would draw for basics/specular_half_vector's
+# scene: a smaller highlight at the same place. GL never computes this (spec 2.14.1 uses n . h),
+# so only the reference renders it, in both precisions; no GL backend is compared.
+description: The same highlight with the reflection-vector specular model, reference only.
+projection:
+  ortho: {left: -1.25, right: 1.25, bottom: -1.25, top: 1.25, near: -2, far: 2}
+lights:
+  - index: 0
+    position: [1, 1, 1, 0]
+material:
+  diffuse: [0.2, 0.2, 0.8, 1]
+  specular: [1, 1, 1, 1]
+  shininess: 32
+specular_model: reflection
+enable: [lighting, depth_test]
+draws:
+  - mesh: {sphere: {radius: 1, slices: 32, stacks: 16}}
+expect:
+  compare:
+    - {expected: reference, actual: reference-float}
+    - {expected: reference-phong, actual: reference-phong-float}

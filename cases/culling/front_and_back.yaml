@@ -1,0 +1,17 @@
+# Proves cull_face FRONT_AND_BACK discards every polygon (spec 3.5.1): only the clear colour
+# (black) remains.
+description: Culling front and back faces leaves an empty, black image.
+size: [64, 64]
+enable: [cull_face]
+cull_face: front_and_back
+draws:
+  - primitive: quads
+    vertices:
+      - {position: [-0.9, -0.4, 0], color: [1, 0, 0, 1]}
+      - {position: [-0.1, -0.4, 0]}
+      - {position: [-0.1, 0.4, 0]}
+      - {position: [-0.9, 0.4, 0]}
+      - {position: [0.1, -0.4, 0], color: [0, 1, 0, 1]}
+      - {position: [0.1, 0.4, 0]}
+      - {position: [0.9, 0.4, 0]}
+      - {position: [0.9, -0.4, 0]}

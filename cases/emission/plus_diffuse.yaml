@@ -1,0 +1,14 @@
+# Proves emission adds the same amount everywhere, lit or not (spec 2.14.1): a sphere lit from the
+# upper right with emission (0.3, 0, 0); its dark side is (0.34, 0.04, 0.04) = (87, 10, 10), not
+# black, and the lit side is shifted to red.
+description: A red emissive sphere under a white light glows red on its dark side.
+projection:
+  ortho: {left: -1.25, right: 1.25, bottom: -1.25, top: 1.25, near: -2, far: 2}
+lights:
+  - index: 0
+    position: [1, 1, 1, 0]
+material:
+  emission: [0.3, 0, 0, 1]
+enable: [lighting, depth_test]
+draws:
+  - mesh: {sphere: {radius: 1, slices: 32, stacks: 16}}

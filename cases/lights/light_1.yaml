@@ -1,0 +1,11 @@
+# Proves light 1 works alone, with its own parameters (spec 2.14.1, GL_LIGHT1): only light
+# 1 is enabled, with diffuse (1, 0, 0), head-on onto a default-material quad.
+# Expect 0.04 + 0.8 * diffuse per channel: (214, 10, 10).
+description: Light 1 alone, diffuse (1, 0, 0), lights a quad (214, 10, 10).
+size: [64, 64]
+lights:
+  - index: 1
+    diffuse: [1, 0, 0, 1]
+enable: [lighting]
+draws:
+  - mesh: {grid: {n: 1, size: 2}}

@@ -1,0 +1,11 @@
+# Proves light 6 works alone, with its own parameters (spec 2.14.1, GL_LIGHT6): only light
+# 6 is enabled, with diffuse (0, 1, 1), head-on onto a default-material quad.
+# Expect 0.04 + 0.8 * diffuse per channel: (10, 214, 214).
+description: Light 6 alone, diffuse (0, 1, 1), lights a quad (10, 214, 214).
+size: [64, 64]
+lights:
+  - index: 6
+    diffuse: [0, 1, 1, 1]
+enable: [lighting]
+draws:
+  - mesh: {grid: {n: 1, size: 2}}

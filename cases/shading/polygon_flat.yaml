@@ -1,0 +1,13 @@
+# Proves flat shading of POLYGON takes the colour of the first vertex (spec 2.14.7, table 2.12:
+# vertex 1), unlike every other primitive: the pentagon is (140, 255, 140).
+description: Flat POLYGON, the pentagon has the colour of its first vertex.
+size: [64, 64]
+shade_model: flat
+draws:
+  - primitive: polygon
+    vertices:
+      - {position: [0, 0.9, 0], color: [0.55, 1, 0.55, 1]}
+      - {position: [-0.9, 0.1, 0], color: [0.1, 0.6, 1, 1]}
+      - {position: [-0.5, -0.9, 0], color: [0.3, 0.1, 0.8, 1]}
+      - {position: [0.5, -0.9, 0], color: [0.8, 0.1, 0.3, 1]}
+      - {position: [0.9, 0.1, 0], color: [1, 0.6, 0.1, 1]}

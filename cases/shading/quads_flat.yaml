@@ -1,0 +1,16 @@
+# Proves flat shading of QUADS takes each quad's colour from its last vertex (spec 2.14.7, table
+# 2.12: vertex 4i): left quad (0, 255, 51) and right quad (0, 255, 255), the top-left corners.
+description: Flat QUADS, each quad has the colour of its fourth vertex.
+size: [64, 64]
+shade_model: flat
+draws:
+  - primitive: quads
+    vertices:
+      - {position: [-0.9, -0.8, 0], color: [0, 0, 0.2, 1]}
+      - {position: [-0.1, -0.8, 0], color: [1, 0, 0.2, 1]}
+      - {position: [-0.1, 0.8, 0], color: [1, 1, 0.2, 1]}
+      - {position: [-0.9, 0.8, 0], color: [0, 1, 0.2, 1]}
+      - {position: [0.1, -0.8, 0], color: [0, 0, 1, 1]}
+      - {position: [0.9, -0.8, 0], color: [1, 0, 1, 1]}
+      - {position: [0.9, 0.8, 0], color: [1, 1, 1, 1]}
+      - {position: [0.1, 0.8, 0], color: [0, 1, 1, 1]}

@@ -1,0 +1,19 @@
+# Proves one-sided lighting (the default, spec 2.14.1) lights a back face with the front material
+# and its own normal: two_side/back_material's scene without two_side. The right quad's normal
+# points away from the light, n . VP = -1 clamps to 0, leaving ambient only: (10, 10, 10); the left
+# quad is unchanged, (214, 10, 10). The back material is set but never used.
+description: Without two-sided lighting a back face gets the front material, unlit (10).
+lights:
+  - index: 0
+material:
+  front: {diffuse: [0.8, 0, 0, 1]}
+  back: {diffuse: [0, 0.8, 0, 1]}
+enable: [lighting, depth_test]
+draws:
+  - mesh: {grid: {n: 1, size: 0.8}}
+    transform:
+      - translate: [-0.5, 0, 0]
+  - mesh: {grid: {n: 1, size: 0.8}}
+    transform:
+      - translate: [0.5, 0, 0]
+      - rotate: {angle: 180, axis: [0, 1, 0]}
