@@ -12,9 +12,14 @@ struct CoverageProfile {
   bool snap_at_pixel_centre_offset = true;  // snap (x - 1/2, y - 1/2) rather than (x, y)
   // Tie rule for a pixel centre exactly on an edge, in GL's y-up window frame.
   enum class FillRule { bottom_left, bottom_right } fill_rule = FillRule::bottom_left;
+  // How window z in [0,1] becomes a 24-bit depth value (spec 2.11.1 leaves the rounding to the
+  // implementation): llvmpipe rounds to nearest, ties to even; softpipe truncates.
+  enum class DepthRounding { nearest_even, truncate } depth_rounding = DepthRounding::nearest_even;
 
   static CoverageProfile llvmpipe() { return {}; }
-  static CoverageProfile softpipe() { return {0, false, FillRule::bottom_right}; }
+  static CoverageProfile softpipe() {
+    return {0, false, FillRule::bottom_right, DepthRounding::truncate};
+  }
 };
 
 }  // namespace glc
