@@ -1,0 +1,59 @@
+// Primitive assembly (spec 2.6.1) and the flat-shading provoking vertex of each primitive type
+// (spec table 2.12, as measured on llvmpipe in MESA_NOTES.md).
+#include "reference_impl/primitive_assembly.h"
+
+#include <catch2/catch.hpp>
+
+namespace glc {
+namespace {
+
+std::vector<int> provoking(Primitive p, int n) {
+  std::vector<int> out;
+  for (const AssembledTriangle& t : assemble(p, n))
+    if (out.empty() || out.back() != t.provoking) out.push_back(t.provoking);
+  return out;
+}
+
+TEST_CASE("provoking vertex of each primitive type", "[assembly]") {
+  CHECK(provoking(Primitive::triangles, 6) == std::vector{2, 5});
+  CHECK(provoking(Primitive::triangle_strip, 6) == std::vector{2, 3, 4, 5});
+  CHECK(provoking(Primitive::triangle_fan, 6) == std::vector{2, 3, 4, 5});
+  CHECK(provoking(Primitive::quads, 8) == std::vector{3, 7});
+  CHECK(provoking(Primitive::quad_strip, 8) == std::vector{3, 5, 7});
+  CHECK(provoking(Primitive::polygon, 5) == std::vector{0});
+}
+
+TEST_CASE("triangle counts, incomplete primitives ignored", "[assembly]") {
+  CHECK(assemble(Primitive::triangles, 8).size() == 2);
+  CHECK(assemble(Primitive::triangle_strip, 7).size() == 5);
+  CHECK(assemble(Primitive::triangle_fan, 2).empty());
+  CHECK(assemble(Primitive::quads, 11).size() == 4);
+  CHECK(assemble(Primitive::quad_strip, 9).size() == 6);
+  CHECK(assemble(Primitive::polygon, 6).size() == 4);
+}
+
+// Twice the signed area of triangle t over the given 2D points.
+double winding(const AssembledTriangle& t, const std::vector<glm::dvec2>& p) {
+  const glm::dvec2 a = p[t.vertices[0]], b = p[t.vertices[1]], c = p[t.vertices[2]];
+  return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+}
+
+TEST_CASE("every triangle keeps its primitive's winding", "[assembly]") {
+  // A zigzag strip / quad strip along x: 0 (0,0), 1 (0,1), 2 (1,0), 3 (1,1), ...; its first
+  // triangle (0,0),(0,1),(1,0) is clockwise, so every triangle must be clockwise.
+  std::vector<glm::dvec2> zigzag;
+  for (int i = 0; i < 8; ++i) zigzag.push_back({i / 2, i % 2});
+  for (Primitive p : {Primitive::triangle_strip, Primitive::quad_strip})
+    for (const AssembledTriangle& t : assemble(p, 8)) CHECK(winding(t, zigzag) < 0);
+  // A counter-clockwise convex octagon as fan, polygon; two counter-clockwise quads.
+  std::vector<glm::dvec2> octagon;
+  for (int i = 0; i < 8; ++i) octagon.push_back({std::cos(i * M_PI / 4), std::sin(i * M_PI / 4)});
+  for (Primitive p : {Primitive::triangle_fan, Primitive::polygon})
+    for (const AssembledTriangle& t : assemble(p, 8)) CHECK(winding(t, octagon) > 0);
+  const std::vector<glm::dvec2> quads = {{0, 0}, {1, 0}, {1, 1}, {0, 1},
+                                         {2, 0}, {3, 0}, {3, 1}, {2, 1}};
+  for (const AssembledTriangle& t : assemble(Primitive::quads, 8)) CHECK(winding(t, quads) > 0);
+}
+
+}  // namespace
+}  // namespace glc
