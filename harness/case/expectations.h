@@ -24,6 +24,13 @@ struct Expectations {
   std::vector<Comparison> compare;
   std::vector<KnownDeviation> known_deviations;
   std::vector<std::string> require;  // e.g. glsl-120
+  // Some draw uses `specular_model: reflection`, which GL and Mesa's fixed function never do
+  // (they use the half vector, spec 2.14.1): only reference backends, and user shaders
+  // (glsl:VERT,FRAG) written for that model, can render the case; compare only those.
+  bool reference_only = false;
 };
+
+// Whether `backend` can render a case whose expectations say reference_only.
+bool renders_reflection_specular(const std::string& backend);
 
 }  // namespace glc

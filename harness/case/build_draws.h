@@ -1,0 +1,25 @@
+// One `draws[]` entry into Scene draws: a vertex list becomes one Draw; a mesh becomes one Draw
+// per glBegin run it needs (a sphere as strips: one per stack).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "harness/case/load_case.h"
+#include "reference_impl/scene.h"
+
+namespace glc {
+
+struct DrawContext {
+  const std::string& file;
+  glm::dmat4 view{1.0};            // the modelview before the draw's own transform
+  glm::dmat4 projection{1.0};
+  FixedFunctionState state;        // the case-level state the draw may override
+  std::vector<CaseWarning>& warnings;
+};
+
+void append_draws(const YAML::Node& draw, const DrawContext& context, std::vector<Draw>& out);
+
+}  // namespace glc

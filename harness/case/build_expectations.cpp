@@ -1,0 +1,59 @@
+#include "harness/case/build_expectations.h"
+
+#include "harness/backends/reference_backend.h"
+#include "harness/case/reading.h"
+
+namespace glc {
+
+bool renders_reflection_specular(const std::string& backend) {
+  return is_reference_backend(backend) || backend.rfind("glsl:", 0) == 0;
+}
+
+namespace {
+
+std::string text_or(const YAML::Node& n, const char* key, std::string fallback) {
+  return n[key] ? n[key].Scalar() : fallback;
+}
+
+void check_renders_reflection(const YAML::Node& n, const char* key, const std::string& file) {
+  if (!n[key] || renders_reflection_specular(n[key].Scalar())) return;
+  fail_at(file, n[key],
+          "backend '" + n[key].Scalar() +
+              "' cannot render specular_model: reflection (GL uses the half vector, spec "
+              "2.14.1); compare reference backends or a user's shaders (glsl:VERT,FRAG)");
+}
+
+Comparison comparison_from(const YAML::Node& n, bool reference_only, const std::string& file) {
+  if (reference_only) {
+    check_renders_reflection(n, "expected", file);
+    check_renders_reflection(n, "actual", file);
+  }
+  Comparison c;
+  c.expected = text_or(n, "expected", c.expected);
+  c.actual = n["actual"].Scalar();
+  c.threshold = value_or(n, "threshold", c.threshold, number_of);
+  c.edge = value_or(n, "edge", c.edge, number_of);
+  return c;
+}
+
+}  // namespace
+
+Expectations build_expectations(const YAML::Node& expect, bool reference_only,
+                                const std::string& file) {
+  Expectations e;
+  e.reference_only = reference_only;
+  if (!expect) return e;
+  if (const YAML::Node list = expect["compare"]) {
+    e.explicit_compare = true;
+    for (const YAML::Node& n : list) e.compare.push_back(comparison_from(n, reference_only, file));
+  }
+  if (const YAML::Node list = expect["known_deviations"])
+    for (const YAML::Node& n : list)
+      e.known_deviations.push_back(
+          {n["backend"].Scalar(), n["reason"].Scalar(), n["evidence"].Scalar()});
+  if (const YAML::Node list = expect["require"])
+    for (const YAML::Node& n : list) e.require.push_back(n.Scalar());
+  return e;
+}
+
+}  // namespace glc

@@ -1,0 +1,17 @@
+// The `expect:` block into Expectations (validated already; backend names checked there).
+#pragma once
+
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+
+#include "harness/case/expectations.h"
+
+namespace glc {
+
+// reference_only: some draw uses specular_model: reflection; comparisons naming a backend that
+// cannot render it are refused.
+Expectations build_expectations(const YAML::Node& expect, bool reference_only,
+                                const std::string& file);
+
+}  // namespace glc

@@ -1,0 +1,216 @@
+#include "harness/case/validate.h"
+
+#include <algorithm>
+
+#include "harness/backends/backend.h"
+#include "harness/case/load_case.h"
+#include "harness/case/nearest.h"
+#include "harness/case/scalars.h"
+
+namespace glc {
+
+Location location_of(const YAML::Node& node) {
+  const YAML::Mark mark = node.Mark();
+  if (mark.is_null()) return {};
+  return {mark.line + 1, mark.column + 1};
+}
+
+namespace {
+
+// Where we are: the file, the name messages use for the value, and the value's key (a null
+// value has no useful mark of its own: yaml-cpp places it at the next token).
+struct Context {
+  const std::string& file;
+  std::string label;
+  YAML::Node key;
+};
+
+[[noreturn]] void fail_at(const Context& c, const YAML::Node& at, const std::string& message) {
+  const bool use_key = (!at.IsDefined() || at.IsNull() || at.Mark().is_null()) && c.key;
+  const Location l = location_of(use_key ? c.key : at);
+  throw CaseError(c.file, l.line, l.column, message);
+}
+
+void check(const YAML::Node& node, const Spec& spec, const Context& c);
+
+std::string range_message(const std::string& label, const Range& range, const YAML::Node& n) {
+  std::string m = label + " must be " + range.describe() + ", got " + n.Scalar();
+  if (!range.gl_error.empty()) m += " (" + range.gl_error + ")";
+  return m;
+}
+
+void check_number(const YAML::Node& node, const Spec& spec, const Context& c) {
+  if (!node.IsScalar() && !node.IsNull())
+    fail_at(c, node, c.label + " must be a number, got " + describe_node(node));
+  const ScalarValue v = resolve_scalar(node);
+  if (v.type == ScalarType::not_finite)
+    fail_at(c, node, c.label + " must be a finite number, got " + node.Scalar());
+  if (v.type != ScalarType::number)
+    fail_at(c, node, c.label + " must be a number, got " + describe_node(node));
+  if (spec.kind == Kind::integer && !v.integral)
+    fail_at(c, node, c.label + " must be a whole number, got " + node.Scalar());
+  if (!spec.range.contains(v.number)) fail_at(c, node, range_message(c.label, spec.range, node));
+}
+
+void check_boolean(const YAML::Node& node, const Context& c) {
+  if (!node.IsScalar() || resolve_scalar(node).type != ScalarType::boolean)
+    fail_at(c, node, c.label + " must be true or false, got " + describe_node(node));
+}
+
+bool is_user_shader_pair(const std::string& name) {
+  const std::string prefix = "glsl:";
+  if (name.rfind(prefix, 0) != 0) return false;
+  const std::string pair = name.substr(prefix.size());
+  const std::size_t comma = pair.find(',');
+  return comma != std::string::npos && comma > 0 && comma + 1 < pair.size() &&
+         pair.find(',', comma + 1) == std::string::npos;
+}
+
+void check_backend(const YAML::Node& node, const Context& c) {
+  const std::string name = node.Scalar();
+  const std::vector<std::string>& known = known_backend_names();
+  if (std::find(known.begin(), known.end(), name) != known.end()) return;
+  if (is_user_shader_pair(name)) return;
+  if (name.rfind("glsl:", 0) == 0)
+    fail_at(c, node, c.label + " '" + name + "' must be glsl:VERTEX_FILE,FRAGMENT_FILE");
+  fail_at(c, node, "unknown backend '" + name + "'" + suggestion(name, known));
+}
+
+void check_string(const YAML::Node& node, const Spec& spec, const Context& c) {
+  if (!node.IsScalar() || resolve_scalar(node).type == ScalarType::null)
+    fail_at(c, node, c.label + " must be text, got " + describe_node(node));
+  if (spec.backend_name) check_backend(node, c);
+}
+
+void check_enumeration(const YAML::Node& node, const Spec& spec, const Context& c) {
+  if (!node.IsScalar())
+    fail_at(c, node, c.label + " must be one of the names " + spec.values.front() +
+                         ", ..., got " + describe_node(node));
+  const std::string& value = node.Scalar();
+  if (std::find(spec.values.begin(), spec.values.end(), value) == spec.values.end())
+    fail_at(c, node,
+            "unknown value '" + value + "' for " + c.label + suggestion(value, spec.values));
+}
+
+std::string count_text(int min_length, int max_length) {
+  if (min_length == max_length) return std::to_string(min_length);
+  return std::to_string(min_length) + " or " + std::to_string(max_length);
+}
+
+void check_vector(const YAML::Node& node, const Spec& spec, const Context& c) {
+  const std::string count = count_text(spec.min_length, spec.max_length);
+  if (!node.IsSequence())
+    fail_at(c, node, c.label + " must be a list of " + count + " numbers, got " +
+                         describe_node(node));
+  const int size = static_cast<int>(node.size());
+  if (size < spec.min_length || size > spec.max_length)
+    fail_at(c, node,
+            c.label + " must have " + count + " numbers, got " + std::to_string(size));
+  for (int i = 0; i < size; ++i) {
+    const Spec& element = spec.element.front();
+    const std::string label =
+        element.label.empty() ? c.label + "[" + std::to_string(i) + "]" : element.label;
+    check(node[i], element, Context{c.file, label, c.key});
+  }
+}
+
+void check_list(const YAML::Node& node, const Spec& spec, const Context& c) {
+  if (!node.IsSequence()) fail_at(c, node, c.label + " must be a list, got " + describe_node(node));
+  if (static_cast<int>(node.size()) < spec.min_length)
+    fail_at(c, node, c.label + " must not be empty");
+  for (std::size_t i = 0; i < node.size(); ++i)
+    check(node[i], spec.element.front(),
+          Context{c.file, c.label + "[" + std::to_string(i) + "]", c.key});
+}
+
+std::vector<std::string> field_names(const Spec& spec) {
+  std::vector<std::string> names;
+  for (const Field& f : spec.fields) names.push_back(f.name);
+  return names;
+}
+
+const Field* find_field(const Spec& spec, const std::string& name) {
+  for (const Field& f : spec.fields)
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string text;
+  for (const std::string& n : names) text += (text.empty() ? "'" : ", '") + n + "'";
+  return text;
+}
+
+// Exactly one of spec.exactly_one_of: a second one is reported where it is written.
+void check_exactly_one(const YAML::Node& node, const Spec& spec, const Context& c) {
+  const std::vector<std::string>& group = spec.exactly_one_of;
+  if (group.empty()) return;
+  std::string first;
+  for (const auto& entry : node) {
+    const std::string key = entry.first.Scalar();
+    if (std::find(group.begin(), group.end(), key) == group.end()) continue;
+    if (first.empty()) {
+      first = key;
+      continue;
+    }
+    const Location l = location_of(entry.first);
+    throw CaseError(c.file, l.line, l.column,
+                    c.label + " has both '" + first + "' and '" + key +
+                        "'; give exactly one of " + joined(group));
+  }
+  if (first.empty()) fail_at(c, node, c.label + " needs one of " + joined(group));
+}
+
+void check_object(const YAML::Node& node, const Spec& spec, const Context& c) {
+  if (!node.IsMap()) fail_at(c, node, c.label + " must be a mapping, got " + describe_node(node));
+  for (const auto& entry : node) {
+    if (!entry.first.IsScalar()) fail_at(c, entry.first, "a key must be a plain name");
+    const std::string key = entry.first.Scalar();
+    const Field* field = find_field(spec, key);
+    if (!field) {
+      const Location l = location_of(entry.first);
+      throw CaseError(c.file, l.line, l.column,
+                      "unknown key '" + key + "'" + suggestion(key, field_names(spec)));
+    }
+    const std::string label = field->spec.label.empty() ? key : field->spec.label;
+    check(entry.second, field->spec, Context{c.file, label, entry.first});
+  }
+  for (const Field& f : spec.fields)
+    if (f.required && !node[f.name])
+      fail_at(c, node, c.label + " is missing required key '" + f.name + "'");
+  check_exactly_one(node, spec, c);
+}
+
+void check_shape(const YAML::Node& node, const Spec& spec, const Context& c) {
+  if (node.IsMap()) return check(node, spec.element[0], c);
+  if (node.IsSequence()) return check(node, spec.element[1], c);
+  fail_at(c, node, c.label + " must be a mapping or a list, got " + describe_node(node));
+}
+
+void check(const YAML::Node& node, const Spec& spec, const Context& c) {
+  switch (spec.kind) {
+    case Kind::number:
+    case Kind::integer: return check_number(node, spec, c);
+    case Kind::boolean: return check_boolean(node, c);
+    case Kind::string: return check_string(node, spec, c);
+    case Kind::enumeration: return check_enumeration(node, spec, c);
+    case Kind::vector: return check_vector(node, spec, c);
+    case Kind::list: return check_list(node, spec, c);
+    case Kind::object: return check_object(node, spec, c);
+    case Kind::shape: return check_shape(node, spec, c);
+  }
+}
+
+}  // namespace
+
+void validate_node(const YAML::Node& node, const Spec& spec, const std::string& file) {
+  if (!node.IsMap()) {
+    const Location l = location_of(node);
+    throw CaseError(file, l.line, l.column,
+                    "a case must be a mapping of keys (description, projection, draws, ...), got " +
+                        describe_node(node));
+  }
+  check(node, spec, Context{file, "case", YAML::Node()});
+}
+
+}  // namespace glc

@@ -1,0 +1,97 @@
+#include "harness/case/yaml_reader.h"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <yaml-cpp/eventhandler.h>
+
+#include "harness/case/load_case.h"
+
+namespace glc {
+namespace {
+
+[[noreturn]] void fail(const std::string& path, const YAML::Mark& mark, const std::string& what) {
+  throw CaseError(path, mark.line + 1, mark.column + 1, what);
+}
+
+// Walks the parser's events keeping, for every open mapping, the keys seen so far.
+class DuplicateKeyFinder : public YAML::EventHandler {
+ public:
+  explicit DuplicateKeyFinder(const std::string& path) : path_(path) {}
+
+  const YAML::Mark& document_start() const { return document_start_; }
+
+  void OnDocumentStart(const YAML::Mark& mark) override { document_start_ = mark; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark, nullptr); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark, nullptr); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string& value) override {
+    node(mark, &value);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    node(mark, nullptr);
+    open_.push_back(Frame{false, true, {}});
+  }
+  void OnSequenceEnd() override { open_.pop_back(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    node(mark, nullptr);
+    open_.push_back(Frame{true, true, {}});
+  }
+  void OnMapEnd() override { open_.pop_back(); }
+
+ private:
+  struct Frame {
+    bool mapping;
+    bool expecting_key = true;
+    std::set<std::string> keys;
+  };
+
+  // Every node event: inside a mapping, nodes alternate key, value.
+  void node(const YAML::Mark& mark, const std::string* scalar) {
+    if (open_.empty() || !open_.back().mapping) return;
+    Frame& f = open_.back();
+    if (f.expecting_key && scalar && !f.keys.insert(*scalar).second)
+      fail(path_, mark, "duplicate key '" + *scalar + "' (YAML keeps only one; remove the other)");
+    f.expecting_key = !f.expecting_key;
+  }
+
+  const std::string& path_;
+  std::vector<Frame> open_;
+  YAML::Mark document_start_;
+};
+
+void check_events(const std::string& text, const std::string& path) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DuplicateKeyFinder finder(path);
+  parser.HandleNextDocument(finder);
+  if (parser.HandleNextDocument(finder))
+    fail(path, finder.document_start(), "a case file holds one YAML document, found a second");
+}
+
+}  // namespace
+
+YAML::Node parse_case_yaml(const std::string& text, const std::string& path) {
+  try {
+    check_events(text, path);
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    fail(path, e.mark, "YAML syntax error: " + e.msg);
+  }
+}
+
+YAML::Node read_case_yaml(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw CaseError(path, 1, 1, std::string("cannot read the case: ") + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_case_yaml(text.str(), path);
+}
+
+}  // namespace glc
