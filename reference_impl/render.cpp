@@ -1,0 +1,298 @@
+// The reference pipeline in spec order (DESIGN.md): vertex stage and lighting (lighting.h),
+// primitive assembly, clipping, perspective division and viewport, facing and culling,
+// rasterization, per-fragment shading, depth test, write. Single-threaded, so the same Scene
+// always gives the same bits.
+#include "reference_impl/render.h"
+
+#include <map>
+#include <tuple>
+#include <vector>
+
+#include "reference_impl/clipping.h"
+#include "reference_impl/facing.h"
+#include "reference_impl/fragment.h"
+#include "reference_impl/lighting.h"
+#include "reference_impl/primitive_assembly.h"
+#include "reference_impl/rasterizer.h"
+#include "reference_impl/viewport.h"
+
+namespace glc {
+
+namespace {
+
+// Where each attribute sits in ClipVertex::varyings. Per-vertex shading carries the four lit
+// colours (spec 2.14.1: front and back, primary and secondary); Phong carries what the lighting
+// equation needs at the fragment: eye position, normal and current colour (for colour
+// material).
+enum Slot : int {
+  front_primary = 0,
+  front_secondary = 4,
+  back_primary = 8,
+  back_secondary = 12,
+  eye_position = 0,
+  eye_normal = 4,
+  current_color = 8,
+};
+
+template <typename Real>
+RVec4<Real> read4(const std::array<Real, kMaxVaryings>& v, int slot) {
+  return {v[slot], v[slot + 1], v[slot + 2], v[slot + 3]};
+}
+
+template <typename Real>
+void write4(std::array<Real, kMaxVaryings>& v, int slot, const RVec4<Real>& value) {
+  for (int i = 0; i < 4; ++i) v[slot + i] = value[i];
+}
+
+// Spec 2.14.6: lit colours are clamped to [0, 1] before rasterization.
+template <typename Real>
+RVec4<Real> clamped(const RVec4<Real>& c) {
+  return {clamp01(c.r), clamp01(c.g), clamp01(c.b), clamp01(c.a)};
+}
+
+template <typename Real>
+struct Framebuffer {
+  int width = 0, height = 0;
+  std::vector<RVec4<Real>> color;  // clamped, before conversion to 8 bits
+  std::vector<std::uint32_t> depth;
+  std::vector<std::uint8_t> undefined;
+  std::vector<std::uint8_t> edge;
+
+  Framebuffer(const Scene& scene, const CoverageProfile& profile)
+      : width(scene.width), height(scene.height) {
+    const std::size_t n = static_cast<std::size_t>(width) * height;
+    const RVec4<Real> clear = clamped(RVec4<Real>(scene.clear_color));
+    color.assign(n, clear);
+    depth.assign(n, to_depth24(static_cast<Real>(scene.clear_depth), profile.depth_rounding));
+    undefined.assign(n, 0);
+    edge.assign(n, 0);
+  }
+  std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * width + x; }
+};
+
+// An edge of a rasterized triangle on the coverage grid, endpoints in lexicographic order; an
+// edge met twice in one draw with the same facing is interior to the drawn surface.
+using EdgeKey = std::tuple<double, double, double, double, bool>;
+
+EdgeKey edge_key(GridPoint a, GridPoint b, bool front) {
+  if (std::tie(b.x, b.y) < std::tie(a.x, a.y)) std::swap(a, b);
+  return {a.x, a.y, b.x, b.y, front};
+}
+
+// One polygon after clipping and the viewport, with what every fragment of it shares.
+template <typename Real>
+struct WindowPolygon {
+  std::vector<WindowVertex<Real>> vertices;
+  bool front = true;
+  bool back_colors = false;  // two-sided lighting and back-facing: use the back colours
+  bool flat = false;
+  RVec4<Real> flat_color{Real(0)};  // colour sum of the provoking vertex (spec 2.14.7)
+  bool flat_undefined = false;
+};
+
+template <typename Real>
+class DrawRenderer {
+ public:
+  DrawRenderer(const Draw& draw, const Scene& scene, const RenderOptions& options,
+               Framebuffer<Real>& fb)
+      : draw_(draw),
+        options_(options),
+        fb_(fb),
+        setup_(make_draw_setup<Real>(draw)),
+        viewport_{scene.width, scene.height, scene.depth_range_near, scene.depth_range_far},
+        phong_(options.shading == Shading::phong && draw.state.enable.lighting) {}
+
+  void run() {
+    transform_and_light();
+    for (const AssembledTriangle& t : assemble(draw_.primitive, int(eye_.size()))) draw(t);
+    mark_boundary_edges();
+  }
+
+ private:
+  // Vertex stage and per-vertex lighting (spec 2.11.3, 2.14.1); Phong lights per fragment.
+  void transform_and_light() {
+    for (const Vertex& v : draw_.vertices) {
+      const EyeVertex<Real> e = transform_vertex(setup_, v);
+      eye_.push_back(e);
+      lit_.push_back(phong_ ? LitColors<Real>{}
+                            : light(setup_, e.eye_position, e.eye_normal, e.color));
+    }
+  }
+
+  ClipVertex<Real> clip_vertex(int i) const {
+    ClipVertex<Real> c;
+    c.position = eye_[i].clip_position;
+    c.undefined = eye_[i].undefined;
+    if (phong_) {
+      write4(c.varyings, eye_position, eye_[i].eye_position);
+      write4(c.varyings, eye_normal, RVec4<Real>(eye_[i].eye_normal, Real(0)));
+      write4(c.varyings, current_color, eye_[i].color);
+      return c;
+    }
+    const LitColors<Real>& l = lit_[i];
+    write4(c.varyings, front_primary, clamped(l.front_primary));
+    write4(c.varyings, front_secondary, clamped(l.front_secondary));
+    write4(c.varyings, back_primary, clamped(l.back_primary));
+    write4(c.varyings, back_secondary, clamped(l.back_secondary));
+    c.undefined = c.undefined || l.undefined;
+    return c;
+  }
+
+  bool two_side() const { return draw_.state.enable.lighting && draw_.state.light_model.two_side; }
+
+  void draw(const AssembledTriangle& t) {
+    std::vector<ClipVertex<Real>> polygon;
+    for (int i : t.vertices) polygon.push_back(clip_vertex(i));
+    polygon = clip_polygon(polygon);
+    if (polygon.empty()) return;
+    WindowPolygon<Real> w;
+    for (const ClipVertex<Real>& c : polygon) w.vertices.push_back(to_window(c, viewport_));
+    const double area = static_cast<double>(signed_area(w.vertices));
+    w.front = is_front_facing(area, draw_.state.front_face);
+    if (is_culled(w.front, draw_.state.enable, draw_.state.cull_face)) return;
+    // Spec 2.14.1: with two-sided lighting a back-facing polygon takes the back colours.
+    w.back_colors = two_side() && !w.front;
+    w.flat = !phong_ && draw_.state.shade_model == ShadeModel::flat;
+    if (w.flat) {
+      const ClipVertex<Real> p = clip_vertex(t.provoking);
+      w.flat_color = shade_per_vertex(p.varyings, w.back_colors);
+      w.flat_undefined = p.undefined;
+    }
+    // The clipped polygon is drawn as a fan around its first vertex, as Mesa's clipper emits it.
+    for (std::size_t i = 1; i + 1 < w.vertices.size(); ++i)
+      rasterize({&w.vertices[0], &w.vertices[i], &w.vertices[i + 1]}, w);
+  }
+
+  static RVec4<Real> shade_per_vertex(const std::array<Real, kMaxVaryings>& v, bool back) {
+    return color_sum(read4(v, back ? back_primary : front_primary),
+                     read4(v, back ? back_secondary : front_secondary));
+  }
+
+  void rasterize(const std::array<const WindowVertex<Real>*, 3>& tri, const WindowPolygon<Real>& w) {
+    const CoverageProfile& profile = options_.coverage;
+    std::array<GridPoint, 3> grid;
+    for (int i = 0; i < 3; ++i) grid[i] = snap_point(tri[i]->x, tri[i]->y, profile);
+    const TriangleCoverage coverage(grid, profile);
+    if (coverage.empty()) return;
+    for (int i = 0; i < 3; ++i) ++edge_uses_[edge_key(grid[i], grid[(i + 1) % 3], w.front)];
+    rasterize_triangle(coverage, fb_.width, fb_.height,
+                       [&](int x, int y) { fragment(tri, w, x, y); });
+  }
+
+  // Per-fragment operations: interpolation (spec 3.5.1), shading, colour sum (3.9), depth test
+  // (4.1.6), write.
+  void fragment(const std::array<const WindowVertex<Real>*, 3>& tri, const WindowPolygon<Real>& w,
+                int x, int y) {
+    const std::array<Real, 3> abc = barycentric(tri, Real(x) + Real(0.5), Real(y) + Real(0.5));
+    const std::size_t at = fb_.index(x, y);
+    if (draw_.state.enable.depth_test) {
+      const std::uint32_t z = to_depth24(interpolate_depth(tri, abc), options_.coverage.depth_rounding);
+      if (!depth_test_less(z, fb_.depth[at])) return;
+      fb_.depth[at] = z;
+    }
+    bool undefined = false;
+    fb_.color[at] = shade(tri, w, abc, undefined);
+    fb_.undefined[at] = undefined ? 1 : 0;
+  }
+
+  RVec4<Real> shade(const std::array<const WindowVertex<Real>*, 3>& tri,
+                    const WindowPolygon<Real>& w, const std::array<Real, 3>& abc,
+                    bool& undefined) const {
+    if (w.flat) {
+      undefined = w.flat_undefined;
+      return w.flat_color;
+    }
+    undefined = tri[0]->undefined || tri[1]->undefined || tri[2]->undefined;
+    const std::array<Real, 3> k = perspective_weights(tri, abc);
+    std::array<Real, kMaxVaryings> v{};
+    for (int i = 0; i < kMaxVaryings; ++i)
+      v[i] = k[0] * tri[0]->varyings[i] + k[1] * tri[1]->varyings[i] + k[2] * tri[2]->varyings[i];
+    if (!phong_) return shade_per_vertex(v, w.back_colors);
+    return shade_phong(v, w.back_colors, undefined);
+  }
+
+  // Phong shading: the interpolated normal renormalized, and the same lighting code as per
+  // vertex run at the fragment's interpolated eye position.
+  RVec4<Real> shade_phong(const std::array<Real, kMaxVaryings>& v, bool back,
+                          bool& undefined) const {
+    RVec3<Real> n(v[eye_normal], v[eye_normal + 1], v[eye_normal + 2]);
+    const Real length = glm::length(n);
+    if (length > Real(0))
+      n /= length;
+    else
+      undefined = true;  // a zero normal has no direction; lit as the zero normal
+    const LitColors<Real> l = light(setup_, read4(v, eye_position), n, read4(v, current_color));
+    undefined = undefined || l.undefined;
+    return back ? color_sum(clamped(l.back_primary), clamped(l.back_secondary))
+                : color_sum(clamped(l.front_primary), clamped(l.front_secondary));
+  }
+
+  // The edge mask: pixels whose centre lies within one pixel of an edge of the drawn surface
+  // (an edge only one drawn triangle of this draw has, on the snapped grid).
+  void mark_boundary_edges() {
+    const CoverageProfile& p = options_.coverage;
+    for (const auto& [key, uses] : edge_uses_) {
+      if (uses != 1) continue;
+      const auto& [ax, ay, bx, by, front] = key;
+      mark_near_segment(grid_to_window(ax, p), grid_to_window(ay, p), grid_to_window(bx, p),
+                        grid_to_window(by, p));
+    }
+  }
+
+  void mark_near_segment(double ax, double ay, double bx, double by) {
+    const int x0 = std::max(0, int(std::floor(std::min(ax, bx))) - 1);
+    const int x1 = std::min(fb_.width - 1, int(std::floor(std::max(ax, bx))) + 1);
+    const int y0 = std::max(0, int(std::floor(std::min(ay, by))) - 1);
+    const int y1 = std::min(fb_.height - 1, int(std::floor(std::max(ay, by))) + 1);
+    const double dx = bx - ax, dy = by - ay;
+    const double length2 = dx * dx + dy * dy;
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        const double px = x + 0.5 - ax, py = y + 0.5 - ay;
+        const double t = length2 > 0 ? std::clamp((px * dx + py * dy) / length2, 0.0, 1.0) : 0.0;
+        const double ex = px - t * dx, ey = py - t * dy;
+        if (ex * ex + ey * ey <= 1.0) fb_.edge[fb_.index(x, y)] = 1;
+      }
+  }
+
+  const Draw& draw_;
+  const RenderOptions& options_;
+  Framebuffer<Real>& fb_;
+  DrawSetup<Real> setup_;
+  Viewport viewport_;
+  bool phong_;
+  std::vector<EyeVertex<Real>> eye_;
+  std::vector<LitColors<Real>> lit_;
+  std::map<EdgeKey, int> edge_uses_;
+};
+
+template <typename Real>
+Image to_image(const Framebuffer<Real>& fb) {
+  Image image(fb.width, fb.height);
+  image.rgba_float.resize(fb.color.size() * 4);
+  for (std::size_t i = 0; i < fb.color.size(); ++i)
+    for (int c = 0; c < 4; ++c) {
+      image.rgba8[i * 4 + c] = to_unorm8(fb.color[i][c]);
+      image.rgba_float[i * 4 + c] = static_cast<float>(fb.color[i][c]);
+    }
+  image.edge_mask = fb.edge;
+  image.undefined_mask = fb.undefined;
+  return image;
+}
+
+template <typename Real>
+Image render_in(const Scene& scene, const RenderOptions& options) {
+  Framebuffer<Real> fb(scene, options.coverage);
+  for (const Draw& draw : scene.draws) DrawRenderer<Real>(draw, scene, options, fb).run();
+  return to_image(fb);
+}
+
+}  // namespace
+
+Image render(const Scene& scene, const RenderOptions& options) {
+  if (scene.width <= 0 || scene.height <= 0) return Image(0, 0);
+  return options.precision == Precision::double_precision ? render_in<double>(scene, options)
+                                                          : render_in<float>(scene, options);
+}
+
+}  // namespace glc
