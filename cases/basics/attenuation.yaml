@@ -1,6 +1,7 @@
 # Proves distance attenuation 1 / (k0 + k1 d + k2 d^2) of a positional light (spec 2.14.1): light
 # at height 1 over the centre of a 2x2 quad, k0 = 1, k2 = 1. Centre vertex: d = 1, att = 1/2,
-# c = 0.04 + 0.5*0.8 = 0.44 (112); corners: d = sqrt(3), att = 1/4, n . VP = 1/sqrt(3), c = 0.155 (40).
+# c = 0.04 + 0.5*0.8 = 0.44 (112); corners: d = sqrt(3), att = 1/4, n . VP = 1/sqrt(3),
+# c = 0.155 (40).
 description: A positional light with quadratic attenuation fades towards the quad's corners.
 lights:
   - index: 0

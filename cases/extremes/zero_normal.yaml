@@ -1,0 +1,18 @@
+# Proves a zero-length normal without NORMALIZE is legal and well defined (spec 2.14.1): n . VP = 0,
+# so f = 0 and neither diffuse nor specular contribute; the light's ambient remains:
+# 0.04 + 0.2 * 0.5 = 0.14 (36) everywhere.
+description: A zero normal without NORMALIZE leaves only the ambient terms (36).
+size: [64, 64]
+lights:
+  - index: 0
+    ambient: [0.5, 0.5, 0.5, 1]
+material:
+  specular: [1, 1, 1, 1]
+enable: [lighting]
+draws:
+  - primitive: quads
+    vertices:
+      - {position: [-1, -1, 0], normal: [0, 0, 0]}
+      - {position: [1, -1, 0]}
+      - {position: [1, 1, 0]}
+      - {position: [-1, 1, 0]}
