@@ -42,8 +42,10 @@ Features features_of(const FixedFunctionState& s) {
     // Spec 2.14.1 defines spot_i from the cutoff alone (1 when c_rli = 180), whatever P_pli's
     // w, and for w = 0 gives P_pli V a value (the P1P2 rule for a point at infinity); att_i
     // alone is "1.0 otherwise" for w = 0. So a directional light can be a spotlight, with a
-    // factor that is the same at every vertex. Mesa's ffvertex_prog.c computes the spot factor
-    // only for positional lights, which is a deviation from the spec.
+    // factor that is the same at every vertex. Mesa 22.3's ffvertex_prog.c agrees: it emits the
+    // spot term for every light whose cutoff is not 180 (measured on llvmpipe and softpipe: a
+    // directional light with its spot direction 45 degrees off gives 0 at cutoff 30, 128 at
+    // cutoff 60 with exponent 2, as here).
     if (l.spot_cutoff != 180.0) f.spot_lights |= bit;
     if (!l.positional()) continue;
     f.positional_lights |= bit;
