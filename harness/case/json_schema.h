@@ -1,0 +1,13 @@
+// cases/schema.json, generated from the key table (key_spec.h) so the schema editors use and the
+// loader's own checks cannot drift apart. JSON Schema draft-07, the dialect YAML language servers
+// read. tests/schema_test.cpp checks the committed file against this text.
+#pragma once
+
+#include <string>
+
+namespace glc {
+
+// The exact text of cases/schema.json.
+std::string case_json_schema();
+
+}  // namespace glc

@@ -1,0 +1,94 @@
+#include "harness/case/json_writer.h"
+
+#include <cstdio>
+
+#include "harness/case/validate.h"
+
+namespace glc {
+namespace {
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char escape[8];
+      std::snprintf(escape, sizeof escape, "\\u%04x", c);
+      out += escape;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+Json Json::object() { return Json{}; }
+
+Json Json::array() {
+  Json j;
+  j.type_ = Type::array;
+  return j;
+}
+
+Json Json::string(std::string s) {
+  Json j;
+  j.type_ = Type::string;
+  j.text_ = std::move(s);
+  return j;
+}
+
+Json Json::number(double v) {
+  Json j;
+  j.type_ = Type::number;
+  j.text_ = format_number(v);
+  return j;
+}
+
+Json Json::boolean(bool b) {
+  Json j;
+  j.type_ = Type::boolean;
+  j.text_ = b ? "true" : "false";
+  return j;
+}
+
+Json& Json::set(const std::string& key, Json value) {
+  members_.emplace_back(key, std::move(value));
+  return *this;
+}
+
+Json& Json::push(Json value) {
+  items_.push_back(std::move(value));
+  return *this;
+}
+
+std::string Json::dump(int indent) const {
+  const std::string inner(indent + 2, ' ');
+  const std::string outer(indent, ' ');
+  switch (type_) {
+    case Type::string: return quoted(text_);
+    case Type::number:
+    case Type::boolean: return text_;
+    case Type::array: {
+      if (items_.empty()) return "[]";
+      std::string out = "[\n";
+      for (std::size_t i = 0; i < items_.size(); ++i)
+        out += inner + items_[i].dump(indent + 2) + (i + 1 < items_.size() ? ",\n" : "\n");
+      return out + outer + "]";
+    }
+    case Type::object: {
+      if (members_.empty()) return "{}";
+      std::string out = "{\n";
+      for (std::size_t i = 0; i < members_.size(); ++i)
+        out += inner + quoted(members_[i].first) + ": " + members_[i].second.dump(indent + 2) +
+               (i + 1 < members_.size() ? ",\n" : "\n");
+      return out + outer + "}";
+    }
+  }
+  return "";
+}
+
+}  // namespace glc
