@@ -48,7 +48,8 @@ TEST_CASE("spot: exponent 0 and 128 on the axis", "[lighting][spot]") {
 }
 
 TEST_CASE("spot: cutoff 0 lights exactly the axis", "[lighting][spot]") {
-  // cos 0 = 1 and the test is >= (spec 2.14.1), so the vertex on the axis is inside.
+  // cos 0 = 1 and the test is >= (spec 2.14.1), so the vertex on the axis is inside. Mesa 22.3
+  // compares strictly (ffvertex_prog.c, SLT) and leaves it dark: measured 0 where this is 255.
   GLC_CHECK_VALUE(spot_at(spot_draw(0, 0), {0, 0, 0}), 1.0, 0.0, "2.14.1 on the edge: inside");
   GLC_CHECK_VALUE(spot_at(spot_draw(0, 0), {0.001, 0, 0}), 0.0, 0.0, "2.14.1 off the axis");
 }
@@ -110,7 +111,7 @@ TEST_CASE("spot: a directional light can be a spotlight", "[lighting][spot]") {
     const double expected = cutoff == 60 ? 0.5 : 0.0;  // (1/sqrt 2)^2 inside, 0 outside
     GLC_CHECK_COLOR(test::light_vertex(d, {0, 0, 0}, {0, 0, 1}).front_primary,
                     Rgba(expected, expected, expected, 1), kExact,
-                    "2.14.1 spot_i for w = 0 (Mesa omits it)");
+                    "2.14.1 spot_i for w = 0");
   }
   CHECK(d.features().spot_lights == 1);
   CHECK(d.features().positional_lights == 0);
