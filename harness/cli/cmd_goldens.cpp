@@ -1,12 +1,134 @@
+// glconform goldens --check | --update [CASES...]: the reference's images against goldens/.
+// Check exits 0 when every golden matches exactly, 1 otherwise; update rewrites what changed
+// (each file atomically, after every case has rendered) and is refused under CI=true, where a
+// golden must only ever be compared. Bad input (a case that does not load, a bad option): 2.
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+#include <string_view>
 
 #include "harness/cli/cli.h"
+#include "harness/cli/goldens.h"
+#include "harness/cli/run_plan.h"
+#include "harness/image/png_io.h"
 
 namespace glc {
+namespace {
 
-int cmd_goldens(const Args&) {
-  std::fprintf(stderr, "glconform goldens: not implemented in this build\n");
-  return 2;
+constexpr const char* kUsage =
+    "usage: glconform goldens --check | --update [CASES...] [--goldens DIR] [--cases-root DIR]";
+
+struct GoldenOptions {
+  bool update = false;
+  bool mode_given = false;
+  std::vector<std::string> paths;
+  std::string goldens_dir = "goldens";
+  std::string cases_root = "cases";
+};
+
+GoldenOptions parse(const Args& args) {
+  GoldenOptions o;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--check" || a == "--update") {
+      if (o.mode_given) throw std::invalid_argument("give one of --check and --update");
+      o.mode_given = true;
+      o.update = a == "--update";
+    } else if (a == "--goldens" || a == "--cases-root") {
+      if (i + 1 == args.size()) throw std::invalid_argument(a + " needs a value");
+      (a == "--goldens" ? o.goldens_dir : o.cases_root) = args[++i];
+    } else if (a.starts_with("-")) {
+      throw std::invalid_argument("unknown option '" + a + "'");
+    } else {
+      o.paths.push_back(a);
+    }
+  }
+  if (!o.mode_given) throw std::invalid_argument("give --check or --update");
+  if (o.paths.empty()) o.paths.push_back(o.cases_root);
+  return o;
+}
+
+bool running_in_ci() {
+  const char* ci = std::getenv("CI");
+  return ci != nullptr && std::string_view(ci) == "true";
+}
+
+std::vector<GoldenCheck> check_all(const GoldenOptions& o) {
+  std::vector<GoldenCheck> checks;
+  for (const std::string& file : discover_case_files(o.paths)) {
+    const LoadedCase loaded = load_case(file, o.cases_root);
+    for (const GoldenTarget& t : golden_targets(loaded, o.goldens_dir))
+      checks.push_back(check_golden(loaded, t));
+  }
+  return checks;
+}
+
+const char* state_word(GoldenState s) {
+  switch (s) {
+    case GoldenState::same: return "same";
+    case GoldenState::differs: return "DIFFERS";
+    case GoldenState::missing: return "MISSING";
+    case GoldenState::unreadable: return "UNREADABLE";
+  }
+  return "?";
+}
+
+int report_check(const std::vector<GoldenCheck>& checks) {
+  int bad = 0;
+  for (const GoldenCheck& c : checks) {
+    if (c.state == GoldenState::same) continue;
+    ++bad;
+    std::printf("%s %s (%s, case %s): %s\n", state_word(c.state), c.target.path.c_str(),
+                c.target.backend.c_str(), c.target.case_name.c_str(), c.detail.c_str());
+  }
+  std::printf("%zu goldens: %zu match exactly, %d do not%s\n", checks.size(),
+              checks.size() - bad, bad,
+              bad ? "; after review, `glconform goldens --update` rewrites them" : "");
+  return bad ? 1 : 0;
+}
+
+int update(const std::vector<GoldenCheck>& checks) {
+  int changed = 0;
+  for (const GoldenCheck& c : checks) {
+    if (c.state == GoldenState::same) continue;
+    std::filesystem::create_directories(std::filesystem::path(c.target.path).parent_path());
+    write_png(c.target.path, c.rendered);
+    ++changed;
+    std::printf("%s %s (%s)\n", c.state == GoldenState::missing ? "new" : "updated",
+                c.target.path.c_str(), c.detail.c_str());
+  }
+  std::printf("%d goldens written, %zu unchanged\n", changed, checks.size() - changed);
+  return 0;
+}
+
+}  // namespace
+
+int cmd_goldens(const Args& args) {
+  GoldenOptions o;
+  std::vector<GoldenCheck> checks;
+  try {
+    o = parse(args);
+    if (o.update && running_in_ci()) {
+      std::fprintf(stderr,
+                   "glconform goldens --update: refused because CI=true; goldens are rewritten "
+                   "after review on a developer's machine, and only compared in CI\n");
+      return 2;
+    }
+    checks = check_all(o);
+  } catch (const CaseError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "glconform goldens: %s\n%s\n", e.what(), kUsage);
+    return 2;
+  }
+  try {
+    return o.update ? update(checks) : report_check(checks);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "glconform goldens: %s\n", e.what());
+    return 1;
+  }
 }
 
 }  // namespace glc

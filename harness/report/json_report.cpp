@@ -1,6 +1,7 @@
 #include "harness/report/json_report.h"
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "harness/report/escape.h"
@@ -9,7 +10,12 @@
 namespace glc {
 namespace {
 
-std::string number(double v) { return std::isfinite(v) ? number_text(v, 6) : "null"; }
+std::string number(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
 
 std::string string_array(const std::vector<std::string>& items) {
   std::string out = "[";

@@ -18,6 +18,13 @@ std::string number_text(double value, int decimals) {
   return buf;
 }
 
+std::string significant_text(double value) {
+  if (std::isinf(value)) return number_text(value);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.4g", value);
+  return buf;
+}
+
 std::string worst_pixel_text(const CompareStats& s) {
   if (s.max_difference == 0) return "max difference 0 LSB";
   char buf[96];
@@ -32,7 +39,7 @@ std::string stats_text(const CompareStats& s, const Tolerance& t) {
   std::snprintf(buf, sizeof buf,
                 "; mean %s, RMSE %s, PSNR %s dB; %ld of %ld pixels (%s%%) over threshold %d LSB, "
                 "%ld excused on edges (+-%d px), %ld failing, %ld undefined excluded",
-                number_text(s.mean).c_str(), number_text(s.rmse).c_str(),
+                significant_text(s.mean).c_str(), significant_text(s.rmse).c_str(),
                 number_text(s.psnr, 2).c_str(), s.over_threshold, s.compared,
                 number_text(100 * s.over_threshold_share(), 2).c_str(), t.threshold,
                 s.edge_excused, t.edge, s.failing, s.undefined);

@@ -18,5 +18,7 @@ std::string stats_text(const CompareStats& stats, const Tolerance& tolerance);
 
 // A number as JSON and the report print it: fixed precision, "inf" for infinity.
 std::string number_text(double value, int decimals = 4);
+// Four significant digits, for means of a few LSB over many pixels (1.526e-05, 0.2500).
+std::string significant_text(double value);
 
 }  // namespace glc

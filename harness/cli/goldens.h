@@ -1,0 +1,35 @@
+// Goldens (DESIGN.md "Goldens"): the reference's images of every case, kept under goldens/ and
+// compared exactly. goldens/<case>.png comes from `reference`; goldens/<case>.phong.png from
+// `reference-phong` where the case is lit and smooth-shaded (Phong shading has nothing to add to
+// an unlit or flat case). No GL is involved, so the check runs where Mesa is absent.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "harness/case/load_case.h"
+#include "harness/compare/compare.h"
+
+namespace glc {
+
+struct GoldenTarget {
+  std::string case_name;
+  std::string backend;  // reference or reference-phong
+  std::string path;     // the golden PNG
+};
+
+enum class GoldenState { same, differs, missing, unreadable };
+
+struct GoldenCheck {
+  GoldenTarget target;
+  GoldenState state = GoldenState::same;
+  std::string detail;  // what differs, or why the golden cannot be read
+  Image rendered;      // what the golden should be
+};
+
+std::vector<GoldenTarget> golden_targets(const LoadedCase& loaded, const std::string& goldens_dir);
+
+// Renders the target and compares it with the file, every pixel exactly.
+GoldenCheck check_golden(const LoadedCase& loaded, const GoldenTarget& target);
+
+}  // namespace glc

@@ -1,0 +1,39 @@
+#include "harness/cli/render_variant.h"
+
+#include <exception>
+
+#include "harness/backends/isolated_render.h"
+#include "harness/backends/reference_backend.h"
+
+namespace glc {
+namespace {
+
+RenderResult failed(RenderFailure::Kind kind, std::string message) {
+  RenderResult r;
+  r.failure = RenderFailure{kind, std::move(message)};
+  return r;
+}
+
+RenderResult render_in_process(const Scene& scene, const RenderVariant& v) {
+  std::unique_ptr<Backend> backend =
+      is_reference_backend(v.backend)
+          ? make_reference_backend(v.backend, v.softpipe_coverage ? CoverageProfile::softpipe()
+                                                                  : CoverageProfile::llvmpipe())
+          : make_backend(v.backend);
+  if (!backend)
+    return failed(RenderFailure::Kind::not_supported, v.backend + " is not a known backend");
+  return backend->render(scene);
+}
+
+}  // namespace
+
+RenderResult render_variant(const LoadedCase& loaded, const RenderVariant& variant) {
+  try {
+    if (needs_isolation(variant.backend)) return render_isolated(loaded.path, variant.backend);
+    return render_in_process(loaded.scene, variant);
+  } catch (const std::exception& e) {
+    return failed(RenderFailure::Kind::other, variant.label() + ": " + e.what());
+  }
+}
+
+}  // namespace glc

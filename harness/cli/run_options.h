@@ -1,0 +1,20 @@
+// The command line of `glconform run` (DESIGN.md "Command line").
+#pragma once
+
+#include <string>
+
+#include "harness/cli/cli.h"
+#include "harness/cli/run_plan.h"
+#include "harness/cli/runner.h"
+
+namespace glc {
+
+struct RunOptions {
+  RunSelection selection;
+  RunnerOptions runner;
+};
+
+// Throws std::invalid_argument with a message naming the option and what was expected.
+RunOptions parse_run_options(const Args& args);
+
+}  // namespace glc
