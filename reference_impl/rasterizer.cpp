@@ -78,7 +78,8 @@ bool TriangleCoverage::inside(const Edge& e, GridPoint p) const {
 }
 
 bool TriangleCoverage::covers(int pixel_x, int pixel_y) const {
-  const GridPoint centre{grid_pixel_centre(pixel_x, profile_), grid_pixel_centre(pixel_y, profile_)};
+  const GridPoint centre{grid_pixel_centre(pixel_x, profile_),
+                         grid_pixel_centre(pixel_y, profile_)};
   return inside(edges_[0], centre) && inside(edges_[1], centre) && inside(edges_[2], centre);
 }
 

@@ -104,7 +104,8 @@ class DrawRenderer {
 
   void run() {
     transform_and_light();
-    for (const AssembledTriangle& t : assemble(draw_.primitive, int(eye_.size()))) draw(t);
+    const ShadeModel split = phong_ ? ShadeModel::smooth : draw_.state.shade_model;
+    for (const AssembledTriangle& t : assemble(draw_.primitive, int(eye_.size()), split)) draw(t);
     mark_boundary_edges();
   }
 
@@ -168,7 +169,8 @@ class DrawRenderer {
                      read4(v, back ? back_secondary : front_secondary));
   }
 
-  void rasterize(const std::array<const WindowVertex<Real>*, 3>& tri, const WindowPolygon<Real>& w) {
+  void rasterize(const std::array<const WindowVertex<Real>*, 3>& tri,
+                 const WindowPolygon<Real>& w) {
     const CoverageProfile& profile = options_.coverage;
     std::array<GridPoint, 3> grid;
     for (int i = 0; i < 3; ++i) grid[i] = snap_point(tri[i]->x, tri[i]->y, profile);
@@ -186,7 +188,8 @@ class DrawRenderer {
     const std::array<Real, 3> abc = barycentric(tri, Real(x) + Real(0.5), Real(y) + Real(0.5));
     const std::size_t at = fb_.index(x, y);
     if (draw_.state.enable.depth_test) {
-      const std::uint32_t z = to_depth24(interpolate_depth(tri, abc), options_.coverage.depth_rounding);
+      const std::uint32_t z =
+          to_depth24(interpolate_depth(tri, abc), options_.coverage.depth_rounding);
       if (!depth_test_less(z, fb_.depth[at])) return;
       fb_.depth[at] = z;
     }
