@@ -1,18 +1,17 @@
-# Probes a positional light exactly at a vertex (spec 2.14.1): there VP is the zero vector and the
-# spec leaves its normalization undefined, so the centre vertex's colour is whatever the
-# implementation makes of 0/0; the case checks that it stays finite and local. The rim vertices'
-# normals lean towards the centre (n . VP = 0.6), so the rim is 0.04 + 0.8 * 0.6 = 0.52 (133).
-description: A positional light exactly at a fan's centre vertex; only that vertex is undefined.
+# Probes a positional light exactly at a vertex (spec 2.14.1): light 0 sits on the sphere's pole
+# vertex (0, 0, 1), where VP is the zero vector and the spec leaves its normalization undefined.
+# Every other vertex sees light 0 from inside the sphere (n . VP < 0), so it adds nothing there;
+# light 1 gives the sphere its shape. Only the triangles around the pole are undefined; the case
+# checks that the undefined value stays there and stays finite.
+description: A positional light exactly at the sphere's pole vertex; only the pole is undefined.
+projection:
+  ortho: {left: -1.25, right: 1.25, bottom: -1.25, top: 1.25, near: -2, far: 2}
 lights:
   - index: 0
-    position: [0, 0, 0, 1]
-enable: [lighting]
+    position: [0, 0, 1, 1]
+  - index: 1
+    diffuse: [0.6, 0.6, 0.6, 1]
+    position: [1, 1, 1, 0]
+enable: [lighting, depth_test]
 draws:
-  - primitive: triangle_fan
-    vertices:
-      - {position: [0, 0, 0], normal: [0, 0, 1]}
-      - {position: [0.9, 0, 0], normal: [-0.6, 0, 0.8]}
-      - {position: [0, 0.9, 0], normal: [0, -0.6, 0.8]}
-      - {position: [-0.9, 0, 0], normal: [0.6, 0, 0.8]}
-      - {position: [0, -0.9, 0], normal: [0, 0.6, 0.8]}
-      - {position: [0.9, 0, 0], normal: [-0.6, 0, 0.8]}
+  - mesh: {sphere: {radius: 1, slices: 32, stacks: 16}}
