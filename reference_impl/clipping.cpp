@@ -1,45 +1,41 @@
 #include "reference_impl/clipping.h"
 
+#include <cmath>
 #include <tuple>
 
 namespace glc {
 
 namespace {
 
-// A clip plane as the signed distance d(P) = s * P[axis] + g * w; inside when d >= 0.
-// Near/far (axis 2) use g = 1 (spec 2.12); x and y use the guard band.
+// A clip plane as the signed distance d(P) = sign * P[axis] + w_c; inside when d >= 0.
 struct Plane {
   int axis;
   double sign;
-  double guard;
 };
 
-constexpr std::array<Plane, 6> kPlanes = {{{2, 1, 1},
-                                           {2, -1, 1},
-                                           {0, 1, kGuardBand},
-                                           {0, -1, kGuardBand},
-                                           {1, 1, kGuardBand},
-                                           {1, -1, kGuardBand}}};
+constexpr std::array<Plane, 6> kPlanes = {{{0, -1}, {0, 1}, {1, -1}, {1, 1}, {2, 1}, {2, -1}}};
 
 template <typename Real>
 Real distance(const Plane& p, const RVec4<Real>& v) {
-  return static_cast<Real>(p.sign) * v[p.axis] + static_cast<Real>(p.guard) * v.w;
+  return static_cast<Real>(p.sign) * v[p.axis] + v.w;
 }
 
-// Lexicographic order of clip positions, to evaluate a shared edge the same way from both sides.
+// Lexicographic order of clip positions, to break a tie between equally near endpoints.
 template <typename Real>
 bool before(const RVec4<Real>& a, const RVec4<Real>& b) {
   return std::tie(a.x, a.y, a.z, a.w) < std::tie(b.x, b.y, b.z, b.w);
 }
 
-// The point where edge (a, b) meets the plane: P = t b + (1 - t) a with t = d_a / (d_a - d_b)
-// (spec 2.12, 2.14.8), attributes interpolated with the same t.
+// The point where edge (a, b) meets the plane (spec 2.12, 2.14.8), stepping from the endpoint
+// nearer the plane: P = a + t (b - a) with t = d_a / (d_a - d_b), attributes with the same t.
 template <typename Real>
 ClipVertex<Real> intersect(const Plane& plane, const ClipVertex<Real>& a,
                            const ClipVertex<Real>& b) {
-  if (before(b.position, a.position)) return intersect(plane, b, a);
   const Real da = distance(plane, a.position);
   const Real db = distance(plane, b.position);
+  const bool b_nearer = std::abs(db) < std::abs(da) ||
+                        (std::abs(db) == std::abs(da) && before(b.position, a.position));
+  if (b_nearer) return intersect(plane, b, a);
   const Real t = da / (da - db);
   ClipVertex<Real> out;
   out.position = a.position + t * (b.position - a.position);

@@ -57,15 +57,20 @@ TEST_CASE("a shared edge gets the same new vertex from both sides", "[clipping]"
   CHECK(shared >= 2);  // b and the new vertex on edge a-b
 }
 
-TEST_CASE("x and y are clipped only beyond the guard band", "[clipping]") {
-  const std::vector<ClipVertex<double>> wide = {vertex(-5, -5, 0, 1, 0), vertex(5, -5, 0, 1, 0),
-                                                vertex(0, 5, 0, 1, 0)};
-  CHECK(clip_polygon(wide).size() == 3);
-  const std::vector<ClipVertex<double>> huge = {vertex(-100, 0, 0, 1, 0), vertex(0, 0.5, 0, 1, 0),
+TEST_CASE("x and y are clipped at the view volume", "[clipping]") {
+  // Edge (-3, 0) - (0, 0.5) leaves through x = -w at t = 2/3 from (0, 0.5): y = 1/3.
+  const std::vector<ClipVertex<double>> wide = {vertex(-3, 0, 0, 1, 0), vertex(0, 0.5, 0, 1, 0),
                                                 vertex(0, -0.5, 0, 1, 0)};
-  const auto out = clip_polygon(huge);
+  const auto out = clip_polygon(wide);
   REQUIRE(out.size() == 4);
-  for (const auto& v : out) CHECK(v.position.x >= -kGuardBand * v.position.w);
+  int on_plane = 0;
+  for (const auto& v : out) {
+    CHECK(v.position.x >= -v.position.w);
+    if (v.position.x != -1) continue;
+    ++on_plane;
+    CHECK(std::abs(v.position.y) == Approx(1.0 / 3));
+  }
+  CHECK(on_plane == 2);
 }
 
 }  // namespace
