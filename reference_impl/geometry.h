@@ -84,26 +84,12 @@ struct Direction {
   bool defined = true;  // false: both points at infinity, or the points coincide
 };
 
-// Spec 2.14.1: if P2 has w = 0 and P1 does not, P1P2 is the unit vector along P2's (x, y, z);
-// if P1 has w = 0 and P2 does not, it is the negative of the unit vector along P1's (x, y, z);
-// both w = 0 is undefined. Coincident points have no direction either; the defined value chosen
-// here is the zero vector, which makes every dot product with it 0.
+// The unit vector along d and, when both points are finite, its length. A zero or non-finite
+// d has no direction; the defined value chosen here is the zero vector, which makes every dot
+// product with it 0.
 template <typename Real>
-Direction<Real> direction_between(const Point<Real>& p1, const Point<Real>& p2) {
-  const bool p1_finite = p1.h.w != Real(0);
-  const bool p2_finite = p2.h.w != Real(0);
-  RVec3<Real> d;
+Direction<Real> unit_direction(const RVec3<Real>& d, bool both_finite) {
   Direction<Real> result;
-  if (p1_finite && p2_finite) {
-    d = RVec3<Real>(p2.h) / p2.h.w - RVec3<Real>(p1.h) / p1.h.w;
-  } else if (p1_finite) {
-    d = RVec3<Real>(p2.h);
-  } else if (p2_finite) {
-    d = -RVec3<Real>(p1.h);
-  } else {
-    result.defined = false;
-    return result;
-  }
   const Real length = glm::length(d);
   if (!(length > Real(0)) || !std::isfinite(length)) {
     result.defined = false;
@@ -111,8 +97,30 @@ Direction<Real> direction_between(const Point<Real>& p1, const Point<Real>& p2) 
   }
   result.unit = d / length;
   // A point at infinity is infinitely far from a finite one.
-  result.distance = (p1_finite && p2_finite) ? length : std::numeric_limits<Real>::infinity();
+  result.distance = both_finite ? length : std::numeric_limits<Real>::infinity();
   return result;
+}
+
+// P1P2 for two finite points given by (x, y, z) with w already divided out.
+template <typename Real>
+Direction<Real> direction_between(const RVec3<Real>& p1, const RVec3<Real>& p2) {
+  return unit_direction(p2 - p1, true);
+}
+
+// Spec 2.14.1: if P2 has w = 0 and P1 does not, P1P2 is the unit vector along P2's (x, y, z);
+// if P1 has w = 0 and P2 does not, it is the negative of the unit vector along P1's (x, y, z);
+// both w = 0 is undefined, and so is the direction between coincident points.
+template <typename Real>
+Direction<Real> direction_between(const Point<Real>& p1, const Point<Real>& p2) {
+  const bool p1_finite = p1.h.w != Real(0);
+  const bool p2_finite = p2.h.w != Real(0);
+  if (p1_finite && p2_finite)
+    return direction_between(RVec3<Real>(p1.h) / p1.h.w, RVec3<Real>(p2.h) / p2.h.w);
+  if (p1_finite) return unit_direction(RVec3<Real>(p2.h), false);
+  if (p2_finite) return unit_direction(-RVec3<Real>(p1.h), false);
+  Direction<Real> undefined;
+  undefined.defined = false;
+  return undefined;
 }
 
 }  // namespace glc

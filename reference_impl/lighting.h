@@ -35,6 +35,7 @@ struct LightSource {
   RVec3<Real> a_cli{Real(0)}, d_cli{Real(0)}, s_cli{Real(0)};
   Point<Real> P_pli{RVec4<Real>(0, 0, 1, 0)};
   bool positional = false;  // P_pli's w != 0: VP_pli, att_i and spot's P_pli V vary per vertex
+  RVec3<Real> P_pli_xyz{Real(0)};  // positional: (x, y, z) / w, divided once per draw
   // Directional light: VP_pli is constant (spec 2.14.1, the P1P2 rule for w = 0).
   RVec3<Real> VP_directional{Real(0), Real(0), Real(1)};
   bool attenuated = false;  // (k0, k1, k2) != (1, 0, 0) and positional

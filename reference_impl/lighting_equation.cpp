@@ -23,21 +23,39 @@ Real clamped_dot(const RVec3<Real>& a, const RVec3<Real>& b) {
 }
 
 // Spec 2.14.3: with GL_COLOR_MATERIAL the current colour replaces the material properties the
-// mode names, for the faces the face names.
+// mode names, for the faces the face names. Returns m itself when nothing is replaced, else the
+// replaced copy written to scratch, so that the common case copies nothing.
 template <typename Real>
-MaterialTerms<Real> material_at_vertex(const LightingSetup<Real>& s, const MaterialTerms<Real>& m,
-                                       Face face, const RVec4<Real>& color) {
+const MaterialTerms<Real>& material_at_vertex(const LightingSetup<Real>& s,
+                                              const MaterialTerms<Real>& m, Face face,
+                                              const RVec4<Real>& color,
+                                              MaterialTerms<Real>& scratch) {
   const Face tracked = s.color_material_state.face;
   if (!s.color_material || (tracked != Face::front_and_back && tracked != face)) return m;
-  MaterialTerms<Real> out = m;
+  scratch = m;
   switch (s.color_material_state.mode) {
-    case ColorMaterialMode::emission: out.e_cm = color; break;
-    case ColorMaterialMode::ambient: out.a_cm = color; break;
-    case ColorMaterialMode::diffuse: out.d_cm = color; break;
-    case ColorMaterialMode::specular: out.s_cm = color; break;
-    case ColorMaterialMode::ambient_and_diffuse: out.a_cm = out.d_cm = color; break;
+    case ColorMaterialMode::emission: scratch.e_cm = color; break;
+    case ColorMaterialMode::ambient: scratch.a_cm = color; break;
+    case ColorMaterialMode::diffuse: scratch.d_cm = color; break;
+    case ColorMaterialMode::specular: scratch.s_cm = color; break;
+    case ColorMaterialMode::ambient_and_diffuse: scratch.a_cm = scratch.d_cm = color; break;
   }
-  return out;
+  return scratch;
+}
+
+// The vertex V as a homogeneous point and, when finite, with w divided out once.
+template <typename Real>
+struct VertexPoint {
+  Point<Real> V;
+  bool finite;
+  RVec3<Real> xyz;
+};
+
+template <typename Real>
+VertexPoint<Real> vertex_point(const RVec4<Real>& eye_position) {
+  const bool finite = eye_position.w != Real(0);
+  return {Point<Real>{eye_position}, finite,
+          finite ? RVec3<Real>(eye_position) / eye_position.w : RVec3<Real>(Real(0))};
 }
 
 // What one light contributes at one vertex, independent of the face: VP_pli and att_i spot_i.
@@ -49,9 +67,10 @@ struct LightAtVertex {
 };
 
 template <typename Real>
-LightAtVertex<Real> light_at_vertex(const LightSource<Real>& L, const Point<Real>& V) {
+LightAtVertex<Real> light_at_vertex(const LightSource<Real>& L, const VertexPoint<Real>& V) {
   if (!L.positional) return {L.VP_directional, L.directional_att_spot, L.directional_undefined};
-  const Direction<Real> VP = direction_between(V, L.P_pli);
+  const Direction<Real> VP =
+      V.finite ? direction_between(V.xyz, L.P_pli_xyz) : direction_between(V.V, L.P_pli);
   LightAtVertex<Real> out{VP.unit, Real(1), !VP.defined};
   if (L.attenuated) out.att_spot = attenuation_factor(VP.distance, L.k0, L.k1, L.k2, out.undefined);
   // P_pli V, from the light to the vertex, is -VP_pli.
@@ -141,13 +160,15 @@ template <typename Real, bool kTwoSide, bool kLocalViewer, bool kSeparateSpecula
 LitColors<Real> lit(const LightingSetup<Real>& s, const RVec4<Real>& eye_position,
                     const RVec3<Real>& n, const RVec4<Real>& color) {
   bool undefined = false;
-  const Point<Real> V{eye_position};
-  const MaterialTerms<Real> front = material_at_vertex(s, s.front, Face::front, color);
-  const MaterialTerms<Real> back =
-      kTwoSide ? material_at_vertex(s, s.back, Face::back, color) : front;
+  const VertexPoint<Real> V = vertex_point(eye_position);
+  MaterialTerms<Real> front_scratch, back_scratch;
+  const MaterialTerms<Real>& front =
+      material_at_vertex(s, s.front, Face::front, color, front_scratch);
+  const MaterialTerms<Real>& back =
+      kTwoSide ? material_at_vertex(s, s.back, Face::back, color, back_scratch) : front;
   RVec3<Real> VP_e(Real(0), Real(0), Real(1));
   if constexpr (kLocalViewer) {
-    const Direction<Real> to_eye = direction_between(V, Point<Real>{RVec4<Real>(0, 0, 0, 1)});
+    const Direction<Real> to_eye = direction_between(V.V, Point<Real>{RVec4<Real>(0, 0, 0, 1)});
     VP_e = to_eye.unit;
     undefined = !to_eye.defined;
   }

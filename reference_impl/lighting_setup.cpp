@@ -24,6 +24,7 @@ LightSource<Real> light_source(const Light& l, bool spot, bool attenuated) {
   L.s_cli = RVec3<Real>(l.specular);
   L.P_pli = Point<Real>{RVec4<Real>(l.eye_position())};
   L.positional = L.P_pli.h.w != Real(0);
+  if (L.positional) L.P_pli_xyz = RVec3<Real>(L.P_pli.h) / L.P_pli.h.w;
   L.attenuated = attenuated;
   L.k0 = static_cast<Real>(l.constant_attenuation);
   L.k1 = static_cast<Real>(l.linear_attenuation);
