@@ -5,6 +5,9 @@
 
 namespace glc {
 
+// The diagonal along which a quad v0 v1 v2 v3 is split into two triangles.
+enum class QuadDiagonal { v0_v2, v1_v3 };
+
 struct CoverageProfile {
   // Sub-pixel bits used to snap window x and y (applied to x - 1/2, y - 1/2 in llvmpipe);
   // 0 means no snapping (exact evaluation).
@@ -15,10 +18,15 @@ struct CoverageProfile {
   // How window z in [0,1] becomes a 24-bit depth value (spec 2.11.1 leaves the rounding to the
   // implementation): llvmpipe rounds to nearest, ties to even; softpipe truncates.
   enum class DepthRounding { nearest_even, truncate } depth_rounding = DepthRounding::nearest_even;
+  // The split of a smooth-shaded quad (spec 3.5.1 allows any). Flat-shaded quads are always split
+  // along v1-v3, which keeps the provoking vertex v3 in both halves. Measured on Mesa 22.3 with
+  // random-coloured convex quads: llvmpipe splits smooth quads along v0-v2 (1,145 of 4,096
+  // pixels differ by up to 145 LSB under v1-v3, none under v0-v2), softpipe along v1-v3.
+  QuadDiagonal smooth_quad_diagonal = QuadDiagonal::v0_v2;
 
   static CoverageProfile llvmpipe() { return {}; }
   static CoverageProfile softpipe() {
-    return {0, false, FillRule::bottom_right, DepthRounding::truncate};
+    return {0, false, FillRule::bottom_right, DepthRounding::truncate, QuadDiagonal::v1_v3};
   }
 };
 

@@ -27,11 +27,10 @@ void assemble_fan(int n, Triangles& out) {
   for (int i = 0; i + 2 < n; ++i) out.push_back({{0, i + 1, i + 2}, i + 2});
 }
 
-// Quad 4j..4j+3, flat colour from 4j+3 (table 2.12); split along 4j+1 -- 4j+3 when flat, so
-// both halves contain the provoking vertex, and along 4j -- 4j+2 when smooth (as llvmpipe).
-void assemble_quads(int n, ShadeModel shade_model, Triangles& out) {
+// Quad 4j..4j+3, flat colour from 4j+3 (table 2.12), split along the given diagonal.
+void assemble_quads(int n, QuadDiagonal diagonal, Triangles& out) {
   for (int i = 0; i + 3 < n; i += 4) {
-    if (shade_model == ShadeModel::flat) {
+    if (diagonal == QuadDiagonal::v1_v3) {
       out.push_back({{i, i + 1, i + 3}, i + 3});
       out.push_back({{i + 1, i + 2, i + 3}, i + 3});
     } else {
@@ -58,13 +57,13 @@ void assemble_polygon(int n, Triangles& out) {
 }  // namespace
 
 std::vector<AssembledTriangle> assemble(Primitive primitive, int vertex_count,
-                                        ShadeModel shade_model) {
+                                        QuadDiagonal quad_diagonal) {
   Triangles out;
   switch (primitive) {
     case Primitive::triangles: assemble_triangles(vertex_count, out); break;
     case Primitive::triangle_strip: assemble_strip(vertex_count, out); break;
     case Primitive::triangle_fan: assemble_fan(vertex_count, out); break;
-    case Primitive::quads: assemble_quads(vertex_count, shade_model, out); break;
+    case Primitive::quads: assemble_quads(vertex_count, quad_diagonal, out); break;
     case Primitive::quad_strip: assemble_quad_strip(vertex_count, out); break;
     case Primitive::polygon: assemble_polygon(vertex_count, out); break;
   }

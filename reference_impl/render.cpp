@@ -104,8 +104,12 @@ class DrawRenderer {
 
   void run() {
     transform_and_light();
-    const ShadeModel split = phong_ ? ShadeModel::smooth : draw_.state.shade_model;
-    for (const AssembledTriangle& t : assemble(draw_.primitive, int(eye_.size()), split)) draw(t);
+    // Flat quads are split along v1-v3 so both halves hold the provoking vertex v3.
+    const bool flat = !phong_ && draw_.state.shade_model == ShadeModel::flat;
+    const QuadDiagonal diagonal =
+        flat ? QuadDiagonal::v1_v3 : options_.coverage.smooth_quad_diagonal;
+    for (const AssembledTriangle& t : assemble(draw_.primitive, int(eye_.size()), diagonal))
+      draw(t);
     mark_boundary_edges();
   }
 
