@@ -100,6 +100,14 @@ const char* const kReportScript = R"JS(
       });
     });
   });
+  // Images that were fetched but did not decode: a wrong path or a corrupt PNG.
+  window.addEventListener('load', function () {
+    var broken = 0;
+    document.querySelectorAll('img').forEach(function (img) {
+      if (img.getAttribute('src') && img.complete && img.naturalWidth === 0) broken++;
+    });
+    document.body.setAttribute('data-broken-images', String(broken));
+  });
   document.body.setAttribute('data-report', 'ready');
 })();
 )JS";

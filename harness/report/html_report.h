@@ -4,7 +4,7 @@
 // actual, click to zoom at an integer scale with pixelated rendering, the statistics and the
 // worst pixel's values. The page's script marks <body data-report="ready"> once it has wired
 // every row, and data-report="error: ..." if any script error occurs, so a headless browser
-// can check it.
+// can check it; after the load event, data-broken-images counts images that failed to decode.
 #pragma once
 
 #include <string>
