@@ -3,6 +3,8 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -75,6 +77,44 @@ void check_events(const std::string& text, const std::string& path) {
     fail(path, finder.document_start(), "a case file holds one YAML document, found a second");
 }
 
+// yaml-cpp's terse messages, with what usually causes them.
+const std::map<std::string, std::string>& syntax_hints() {
+  static const std::map<std::string, std::string> hints = {
+      {"illegal map value", "check this line's indentation against the key above it"},
+      {"end of sequence flow not found", "a '[' list is not closed with ']'"},
+      {"end of map flow not found", "a '{' mapping is not closed with '}'"},
+      {"illegal tab when looking for indentation", "YAML indents with spaces, never tabs"},
+  };
+  return hints;
+}
+
+// YAML forbids tabs in indentation (YAML 1.2.2, 6.1), but yaml-cpp reports them as whatever
+// it trips over next; name the first such tab at or before the error's line instead.
+std::optional<YAML::Mark> indentation_tab(const std::string& text, int last_line) {
+  std::istringstream lines(text);
+  std::string line;
+  for (int n = 0; n <= last_line && std::getline(lines, line); ++n) {
+    const std::size_t first = line.find_first_not_of(" \t");
+    const std::size_t tab = line.find('\t');
+    if (tab != std::string::npos && (first == std::string::npos || tab < first)) {
+      YAML::Mark mark;
+      mark.line = n;
+      mark.column = static_cast<int>(tab);
+      return mark;
+    }
+  }
+  return std::nullopt;
+}
+
+[[noreturn]] void syntax_error(const std::string& text, const std::string& path,
+                               const YAML::ParserException& e) {
+  if (const auto tab = indentation_tab(text, e.mark.line))
+    fail(path, *tab, "YAML syntax error: a tab in indentation (YAML indents with spaces only)");
+  const auto hint = syntax_hints().find(e.msg);
+  fail(path, e.mark,
+       "YAML syntax error: " + e.msg + (hint == syntax_hints().end() ? "" : " (" + hint->second + ")"));
+}
+
 }  // namespace
 
 YAML::Node parse_case_yaml(const std::string& text, const std::string& path) {
@@ -82,7 +122,7 @@ YAML::Node parse_case_yaml(const std::string& text, const std::string& path) {
     check_events(text, path);
     return YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    fail(path, e.mark, "YAML syntax error: " + e.msg);
+    syntax_error(text, path, e);
   }
 }
 

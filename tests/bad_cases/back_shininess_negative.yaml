@@ -1,0 +1,6 @@
+# Bad input: a negative shininess for the back face only.
+material:
+  back:
+    shininess: -1
+draws:
+  - mesh: {sphere: {}}

@@ -1,0 +1,3 @@
+# Bad input: draws is an empty list.
+enable: [lighting]
+draws: []

@@ -1,0 +1,4 @@
+# Bad input: a projection with no form given.
+projection: {}
+draws:
+  - mesh: {sphere: {}}

@@ -1,0 +1,4 @@
+# Bad input: a vertex list with no vertices.
+draws:
+  - primitive: triangles
+    vertices: []

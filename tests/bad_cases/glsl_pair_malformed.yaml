@@ -1,0 +1,6 @@
+# Bad input: a user shader backend without its fragment shader.
+draws:
+  - mesh: {sphere: {}}
+expect:
+  compare:
+    - {actual: "glsl:student.vert"}

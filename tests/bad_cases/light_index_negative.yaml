@@ -1,0 +1,5 @@
+# Bad input: a negative light index.
+lights:
+  - index: -1
+draws:
+  - mesh: {sphere: {}}

@@ -1,0 +1,3 @@
+# Bad input: a case with no draws key.
+size: [64, 64]
+enable: [lighting]

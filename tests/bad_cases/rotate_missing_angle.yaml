@@ -1,0 +1,5 @@
+# Bad input: a rotation without its angle.
+draws:
+  - mesh: {cube: {}}
+    transform:
+      - rotate: {axis: [0, 1, 0]}

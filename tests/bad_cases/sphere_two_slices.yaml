@@ -1,0 +1,3 @@
+# Bad input: a sphere with 2 slices (it needs 3).
+draws:
+  - mesh: {sphere: {slices: 2}}

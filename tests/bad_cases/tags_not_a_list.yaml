@@ -1,0 +1,4 @@
+# Bad input: tags as a single word.
+tags: spot
+draws:
+  - mesh: {sphere: {}}

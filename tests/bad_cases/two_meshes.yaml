@@ -1,0 +1,3 @@
+# Bad input: two meshes in one draw's mesh.
+draws:
+  - mesh: {sphere: {}, cube: {}}

@@ -1,0 +1,3 @@
+# Bad input: a mesh the format does not have.
+draws:
+  - mesh: {cone: {radius: 1}}

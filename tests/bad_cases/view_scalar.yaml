@@ -1,0 +1,4 @@
+# Bad input: a word for the view.
+view: identity
+draws:
+  - mesh: {sphere: {}}

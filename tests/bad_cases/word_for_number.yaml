@@ -1,0 +1,5 @@
+# Bad input: a word where a number is expected.
+material:
+  shininess: high
+draws:
+  - mesh: {sphere: {}}

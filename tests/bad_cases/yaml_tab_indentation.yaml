@@ -1,0 +1,5 @@
+# Bad input: a tab used for indentation, which YAML forbids.
+material:
+	shininess: 10
+draws:
+  - mesh: {sphere: {}}
