@@ -85,7 +85,6 @@ struct WindowPolygon {
   std::vector<WindowVertex<Real>> vertices;
   bool front = true;
   bool back_colors = false;  // two-sided lighting and back-facing: use the back colours
-  bool flat = false;
   RVec4<Real> flat_color{Real(0)};  // colour sum of the provoking vertex (spec 2.14.7)
   bool flat_undefined = false;
 };
@@ -100,14 +99,14 @@ class DrawRenderer {
         fb_(fb),
         setup_(make_draw_setup<Real>(draw)),
         viewport_{scene.width, scene.height, scene.depth_range_near, scene.depth_range_far},
-        phong_(options.shading == Shading::phong && draw.state.enable.lighting) {}
+        phong_(options.shading == Shading::phong && draw.state.enable.lighting),
+        flat_(!phong_ && draw.state.shade_model == ShadeModel::flat) {}
 
   void run() {
     transform_and_light();
     // Flat quads are split along v1-v3 so both halves hold the provoking vertex v3.
-    const bool flat = !phong_ && draw_.state.shade_model == ShadeModel::flat;
     const QuadDiagonal diagonal =
-        flat ? QuadDiagonal::v1_v3 : options_.coverage.smooth_quad_diagonal;
+        flat_ ? QuadDiagonal::v1_v3 : options_.coverage.smooth_quad_diagonal;
     for (const AssembledTriangle& t : assemble(draw_.primitive, int(eye_.size()), diagonal))
       draw(t);
     mark_boundary_edges();
@@ -157,8 +156,7 @@ class DrawRenderer {
     if (is_culled(w.front, draw_.state.enable, draw_.state.cull_face)) return;
     // Spec 2.14.1: with two-sided lighting a back-facing polygon takes the back colours.
     w.back_colors = two_side() && !w.front;
-    w.flat = !phong_ && draw_.state.shade_model == ShadeModel::flat;
-    if (w.flat) {
+    if (flat_) {
       const ClipVertex<Real> p = clip_vertex(t.provoking);
       w.flat_color = shade_per_vertex(p.varyings, w.back_colors);
       w.flat_undefined = p.undefined;
@@ -205,7 +203,7 @@ class DrawRenderer {
   RVec4<Real> shade(const std::array<const WindowVertex<Real>*, 3>& tri,
                     const WindowPolygon<Real>& w, const std::array<Real, 3>& abc,
                     bool& undefined) const {
-    if (w.flat) {
+    if (flat_) {
       undefined = w.flat_undefined;
       return w.flat_color;
     }
@@ -267,7 +265,10 @@ class DrawRenderer {
   Framebuffer<Real>& fb_;
   DrawSetup<Real> setup_;
   Viewport viewport_;
+  // Phong lights per fragment whenever lighting is on, whatever the shade model; without
+  // lighting there is nothing to light, and the draw is shaded as fixed function.
   bool phong_;
+  bool flat_;  // shade_model flat under fixed-function shading (spec 2.14.7)
   std::vector<EyeVertex<Real>> eye_;
   std::vector<LitColors<Real>> lit_;
   std::map<EdgeKey, int> edge_uses_;
