@@ -54,8 +54,8 @@ std::vector<std::string> corpus_names() {
 
 std::string expected_line(const std::string& name) {
   std::string line;
-  std::getline(std::ifstream(fs::path(GLC_SOURCE_DIR) / "tests/bad_cases" / (name + ".yaml.expected")),
-               line);
+  const fs::path corpus = fs::path(GLC_SOURCE_DIR) / "tests/bad_cases";
+  std::getline(std::ifstream(corpus / (name + ".yaml.expected")), line);
   return line;
 }
 

@@ -50,7 +50,7 @@ const std::set<std::string> kBeyondSchema = {
 TEST_CASE("cases/schema.json is exactly what the loader's key table generates") {
   const std::string generated = glc::case_json_schema();
   if (std::getenv("GLC_UPDATE_SCHEMA")) std::ofstream(kSchemaPath) << generated;
-  INFO("regenerate with: GLC_UPDATE_SCHEMA=1 ctest -R 'integration: cases/schema.json'");
+  INFO("regenerate: GLC_UPDATE_SCHEMA=1 build/tests/glc_integration_test \"cases/schema.json*\"");
   CHECK(read_text(kSchemaPath) == generated);
 }
 

@@ -162,7 +162,8 @@ Spec light() {
   const Range attenuation = at_least(0, "GL_INVALID_VALUE");
   return object(
       "one light source (glLight)",
-      {req("index", labelled(integer("0..7: GL_LIGHT0..GL_LIGHT7", between(0, 7, "GL_INVALID_ENUM")),
+      {req("index",
+           labelled(integer("0..7: GL_LIGHT0..GL_LIGHT7", between(0, 7, "GL_INVALID_ENUM")),
                              "light index")),
        opt("ambient", rgba("GL_AMBIENT; default [0, 0, 0, 1]")),
        opt("diffuse", rgba("GL_DIFFUSE; default [1, 1, 1, 1] for light 0, else [0, 0, 0, 1]")),
@@ -254,7 +255,8 @@ Spec mesh() {
        opt("grid", object("an n x n tessellated square in z = 0, normal +z",
                           {opt("n", divisions("cells per side; default 16", 1)),
                            opt("size", positive("edge length; default 2")),
-                           opt("primitive", choice("default triangles", {"triangles", "quads"}))}))});
+                           opt("primitive",
+                               choice("default triangles", {"triangles", "quads"}))}))});
 }
 
 Spec draw() {

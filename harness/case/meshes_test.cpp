@@ -18,7 +18,8 @@ std::vector<Triangle> triangles_of(const glc::MeshPart& part) {
   std::vector<Triangle> out;
   switch (part.primitive) {
     case glc::Primitive::triangles:
-      for (std::size_t i = 0; i + 2 < v.size(); i += 3) out.push_back({&v[i], &v[i + 1], &v[i + 2]});
+      for (std::size_t i = 0; i + 2 < v.size(); i += 3)
+        out.push_back({&v[i], &v[i + 1], &v[i + 2]});
       break;
     case glc::Primitive::triangle_strip:
       for (std::size_t i = 0; i + 2 < v.size(); ++i)

@@ -81,7 +81,8 @@ void check_string(const YAML::Node& node, const Spec& spec, const Context& c) {
     fail_at(c, node, c.label + " must be text, got " + describe_node(node));
   // As JSON Schema sees it: a plain 5 or true is a number or a boolean, not text.
   if (resolve_scalar(node).type != ScalarType::string)
-    fail_at(c, node, c.label + " must be text, got " + node.Scalar() + " (quote it to make it text)");
+    fail_at(c, node,
+            c.label + " must be text, got " + node.Scalar() + " (quote it to make it text)");
   if (spec.backend_name) check_backend(node, c);
 }
 

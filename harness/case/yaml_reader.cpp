@@ -111,8 +111,8 @@ std::optional<YAML::Mark> indentation_tab(const std::string& text, int last_line
   if (const auto tab = indentation_tab(text, e.mark.line))
     fail(path, *tab, "YAML syntax error: a tab in indentation (YAML indents with spaces only)");
   const auto hint = syntax_hints().find(e.msg);
-  fail(path, e.mark,
-       "YAML syntax error: " + e.msg + (hint == syntax_hints().end() ? "" : " (" + hint->second + ")"));
+  const std::string why = hint == syntax_hints().end() ? "" : " (" + hint->second + ")";
+  fail(path, e.mark, "YAML syntax error: " + e.msg + why);
 }
 
 }  // namespace
@@ -128,7 +128,8 @@ YAML::Node parse_case_yaml(const std::string& text, const std::string& path) {
 
 YAML::Node read_case_yaml(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw CaseError(path, 1, 1, std::string("cannot read the case: ") + std::strerror(errno));
+  if (!in)
+    throw CaseError(path, 1, 1, std::string("cannot read the case: ") + std::strerror(errno));
   std::ostringstream text;
   text << in.rdbuf();
   return parse_case_yaml(text.str(), path);
