@@ -6,7 +6,7 @@ projection:
   ortho: {left: -1.25, right: 1.25, bottom: -1.25, top: 1.25, near: -2, far: 2}
 lights:
   - index: 0
-    position: [0.5, 0.5, 1, 0]
+    position: [0.5, 0.45, 1, 0]
 material:
   diffuse: [0.2, 0.2, 0.8, 1]
   specular: [1, 1, 1, 1]

@@ -18,3 +18,26 @@ draws:
       - translate: [0.5, 0, 0]
       - rotate: {angle: 180, axis: [0, 1, 0]}
     color: [1, 0.6, 0.2, 1]
+expect:
+  known_deviations:
+    - backend: osmesa
+      reason: >-
+        Mesa's fixed function gets a back-only colour material wrong: the back quad comes out
+        (255, 255, 255) instead of the spec's (255, 163, 61); with face front or front_and_back
+        the same scene is right.
+      evidence: >-
+        spec 2.14.3 (ColorMaterial face BACK); measured with Mesa 22.3.6 llvmpipe at window
+        (96, 64): (255, 255, 255); reference and glsl-gouraud (255, 163, 61); the same scene
+        with face front_and_back matches the reference on llvmpipe and softpipe.
+    - backend: egl
+      reason: >-
+        The same llvmpipe fixed-function path as osmesa: the back-only colour material is not
+        applied, the back quad is (255, 255, 255) instead of (255, 163, 61).
+      evidence: spec 2.14.3; measured with Mesa 22.3.6 llvmpipe through EGL at window (96, 64).
+    - backend: osmesa-softpipe
+      reason: >-
+        softpipe gets the back-only colour material wrong differently from llvmpipe: the back
+        quad is (255, 20, 20) instead of (255, 163, 61).
+      evidence: >-
+        spec 2.14.3; measured with Mesa 22.3.6 softpipe at window (96, 64); face front_and_back
+        matches the reference.

@@ -9,7 +9,7 @@ lights:
   - index: 0
     diffuse: [4, 2, 1, 1]
     specular: [3, 3, 3, 1]
-    position: [1, 1, 1, 0]
+    position: [1, 0.9, 1.1, 0]
 material:
   specular: [1, 1, 1, 1]
   shininess: 16

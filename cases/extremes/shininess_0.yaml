@@ -1,12 +1,14 @@
 # Proves shininess 0, the smallest legal value (spec 2.14.1, table 2.8: [0, 128]): (n . h)^0 = 1,
 # so every vertex facing the light (f = 1, n . VP > 0) gets the full specular colour and the lit
-# half of the sphere saturates to white, with a hard terminator; the far side stays at 10.
+# half of the sphere saturates to white, with a hard terminator; the far side stays at 10. The
+# light's direction keeps every vertex off the terminator (|n . VP| > 0.003), where f would flip
+# between 0 and 1 on rounding alone.
 description: Shininess 0 turns the whole lit half of a sphere white.
 projection:
   ortho: {left: -1.25, right: 1.25, bottom: -1.25, top: 1.25, near: -2, far: 2}
 lights:
   - index: 0
-    position: [1, 1, 1, 0]
+    position: [1, 0.9, 1.1, 0]
 material:
   specular: [1, 1, 1, 1]
   shininess: 0

@@ -1,6 +1,7 @@
 # Shows per-fragment (Phong) shading of shading/coarse_gouraud's scene: normals and eye positions
 # interpolated, renormalized and lit per fragment give a smooth sphere and the full, round
-# highlight in the middle of the cell where Gouraud misses it. GL fixed function never does this, so only Phong backends are compared.
+# highlight in the middle of the cell where Gouraud misses it. GL fixed function never does
+# this, so only Phong backends are compared.
 description: The coarse sphere lit per fragment shows a smooth surface and a round highlight.
 projection:
   ortho: {left: -1.25, right: 1.25, bottom: -1.25, top: 1.25, near: -2, far: 2}

@@ -1,5 +1,5 @@
-# Proves flat shading of POLYGON takes the colour of the first vertex (spec 2.14.7, table 2.12:
-# vertex 1), unlike every other primitive: the pentagon is (140, 255, 140).
+# Proves flat shading of POLYGON takes the colour of the first vertex, vertex 0 (spec 2.14.7,
+# flatshading table), unlike every other primitive: the pentagon is (140, 255, 140).
 description: Flat POLYGON, the pentagon has the colour of its first vertex.
 size: [64, 64]
 shade_model: flat

@@ -1,5 +1,6 @@
-# Proves flat shading of QUAD_STRIP takes quad i's colour from vertex 2i + 3 (spec 2.14.7, table
-# 2.12): the left quad is (153, 51, 153) (vertex 3), the right one (255, 51, 51) (vertex 5).
+# Proves flat shading of QUAD_STRIP takes quad i's colour from vertex 2i + 3, counting from 0
+# (spec 2.14.7, flatshading table): the left quad is (153, 51, 153) (vertex 3), the right one
+# (255, 51, 51) (vertex 5).
 description: Flat QUAD_STRIP, each quad has the colour of vertex 2i + 3.
 size: [64, 64]
 shade_model: flat

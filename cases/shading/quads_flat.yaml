@@ -1,5 +1,6 @@
-# Proves flat shading of QUADS takes each quad's colour from its last vertex (spec 2.14.7, table
-# 2.12: vertex 4i): left quad (0, 255, 51) and right quad (0, 255, 255), the top-left corners.
+# Proves flat shading of QUADS takes each quad's colour from its last vertex, 4i + 3 counting from
+# 0 (spec 2.14.7, flatshading table): left quad (0, 255, 51) and right quad (0, 255, 255), the
+# top-left corners.
 description: Flat QUADS, each quad has the colour of its fourth vertex.
 size: [64, 64]
 shade_model: flat

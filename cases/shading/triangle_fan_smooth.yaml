@@ -8,6 +8,6 @@ draws:
     vertices:
       - {position: [0, -0.9, 0], color: [1, 0, 0, 1]}
       - {position: [0.9, 0, 0], color: [0, 1, 0, 1]}
-      - {position: [0.5, 0.8, 0], color: [0, 0, 1, 1]}
-      - {position: [-0.5, 0.8, 0], color: [1, 1, 0, 1]}
+      - {position: [0.45, 0.8, 0], color: [0, 0, 1, 1]}
+      - {position: [-0.45, 0.8, 0], color: [1, 1, 0, 1]}
       - {position: [-0.9, 0, 0], color: [0, 1, 1, 1]}

@@ -1,5 +1,6 @@
-# Proves flat shading of TRIANGLE_STRIP takes triangle i's colour from vertex i + 2 (spec 2.14.7,
-# table 2.12): from left to right the four triangles are blue, yellow, cyan, magenta.
+# Proves flat shading of TRIANGLE_STRIP takes triangle i's colour from vertex i + 2, counting from
+# 0 (spec 2.14.7, flatshading table): from left to right the four triangles are blue, yellow,
+# cyan, magenta.
 description: Flat TRIANGLE_STRIP, blue, yellow, cyan, magenta triangles (vertex i + 2).
 size: [64, 64]
 shade_model: flat

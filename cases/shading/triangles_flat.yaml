@@ -1,5 +1,6 @@
-# Proves flat shading of TRIANGLES takes each triangle's colour from its last vertex (spec 2.14.7,
-# table 2.12: vertex 3i): the left triangle is blue (vertex 2), the right one magenta (vertex 5).
+# Proves flat shading of TRIANGLES takes each triangle's colour from its last vertex, 3i + 2
+# counting from 0 (spec 2.14.7, flatshading table): the left triangle is blue (vertex 2), the
+# right one magenta (vertex 5).
 description: Flat TRIANGLES, blue on the left, magenta on the right (last vertex of each).
 size: [64, 64]
 shade_model: flat

@@ -1,11 +1,13 @@
-# Proves cutoff 0 is legal and lights only what lies exactly on the axis (spec 2.14.1: spot is
-# nonzero when PV . s >= cos(0) = 1). The centre vertex is straight below the light, PV . s = 1
-# exactly; every other vertex is dark, so the lit region is the diamond Gouraud interpolation
-# spreads from the centre vertex (214 at its middle) to its neighbours (10).
-description: A spotlight with cutoff 0 lights only the vertex on its axis.
+# Proves cutoff 0 is legal and leaves only the exact axis inside the cone (spec 2.14.1: spot is
+# nonzero only where PV . s >= cos(0) = 1): the spotlight points straight down at (0.03, 0.02),
+# between vertices, so no vertex is lit and only the global ambient remains, 10 everywhere. An
+# implementation that treated cutoff 0 like 180, or compared angles loosely, lights the quad.
+# extremes/spot_cutoff_0_on_axis puts a vertex exactly on the axis.
+description: A spotlight with cutoff 0 whose axis misses every vertex lights nothing (10).
+size: [64, 64]
 lights:
   - index: 0
-    position: [0, 0, 1, 1]
+    position: [0.03, 0.02, 1, 1]
     spot_cutoff: 0
 enable: [lighting]
 draws:
