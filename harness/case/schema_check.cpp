@@ -20,7 +20,7 @@ std::string json_type_of(const YAML::Node& n) {
     case ScalarType::null: return "null";
     case ScalarType::boolean: return "boolean";
     case ScalarType::number: return v.integral ? "integer" : "number";
-    case ScalarType::not_finite: return "not-finite";
+    case ScalarType::not_finite: return "number";  // as JSON Schema validators take .nan, .inf
     case ScalarType::string: return "string";
   }
   return "string";
