@@ -1,6 +1,7 @@
 #include "harness/backends/reference_backend.h"
 
 #include <chrono>
+#include <exception>
 #include <string_view>
 
 #include "reference_impl/render.h"
@@ -44,7 +45,11 @@ class ReferenceBackend : public Backend {
     result.renderer = std::string(variant_.renderer);
     result.version = "OpenGL 2.1 as specified (the CPU reference)";
     const auto start = std::chrono::steady_clock::now();
-    result.image = glc::render(scene, options_);
+    try {
+      result.image = glc::render(scene, options_);
+    } catch (const std::exception& e) {  // e.g. std::bad_alloc: a result to report, not a crash
+      result.failure = RenderFailure{RenderFailure::Kind::other, e.what()};
+    }
     result.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;

@@ -1,0 +1,91 @@
+#include <fstream>
+#include <sstream>
+
+#include "harness/backends/gl_replay.h"
+#include "harness/backends/glsl_program.h"
+#include "harness/backends/mesa_backends.h"
+
+namespace glc {
+namespace {
+
+// Where a backend's two shader stages come from.
+using ShaderSource = std::function<std::optional<ShaderPair>(std::string& error)>;
+
+class GlslBackend final : public Backend {
+ public:
+  GlslBackend(std::string name, ShaderSource source, bool fixed_function_equation)
+      : name_(std::move(name)),
+        source_(std::move(source)),
+        fixed_function_equation_(fixed_function_equation) {}
+
+  std::string name() const override { return name_; }
+
+  RenderResult render(const Scene& scene) override {
+    using Kind = RenderFailure::Kind;
+    if (fixed_function_equation_)
+      if (auto limit = fixed_function_limits(scene)) return failed_render(*limit);
+    std::string error;
+    const std::optional<ShaderPair> sources = source_(error);
+    if (!sources) return failed_render({Kind::other, error});
+    ContextOrFailure c =
+        create_osmesa_context(GalliumDriver::llvmpipe, scene.width, scene.height);
+    if (c.failure) return failed_render(*c.failure);
+    const GlApi& gl = c.context->gl();
+    const ProgramOrFailure program = build_program(gl, *sources);
+    if (program.failure)
+      return failed_render(*program.failure, c.context->renderer(), c.context->version());
+    RenderResult result = replay_scene(*c.context, scene, [&](const GlApi& api, const Draw& d) {
+      set_state_uniforms(api, program.program, d.state);
+    });
+    gl.glUseProgram(0);
+    gl.glDeleteProgram(program.program);
+    return result;
+  }
+
+ private:
+  std::string name_;
+  ShaderSource source_;
+  bool fixed_function_equation_;  // the built-in programs implement only GL's equation
+};
+
+std::optional<std::string> read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+std::unique_ptr<Backend> make_glsl_backend(BuiltinProgram program) {
+  const std::string name = program == BuiltinProgram::phong ? "glsl-phong" : "glsl-gouraud";
+  return std::make_unique<GlslBackend>(
+      name, [program](std::string&) { return std::optional(builtin_program(program)); }, true);
+}
+
+std::unique_ptr<Backend> make_user_glsl_backend(const std::string& vertex_path,
+                                                const std::string& fragment_path) {
+  auto source = [=](std::string& error) -> std::optional<ShaderPair> {
+    const std::optional<std::string> vertex = read_text(vertex_path);
+    const std::optional<std::string> fragment = read_text(fragment_path);
+    if (!vertex || !fragment) {
+      error = "cannot read shader file '" + (vertex ? fragment_path : vertex_path) + "'";
+      return std::nullopt;
+    }
+    return ShaderPair{vertex_path, *vertex, fragment_path, *fragment};
+  };
+  return std::make_unique<GlslBackend>("glsl:" + vertex_path + "," + fragment_path, source,
+                                       false);
+}
+
+std::optional<std::pair<std::string, std::string>> parse_user_glsl_name(const std::string& name) {
+  const std::string prefix = "glsl:";
+  if (name.rfind(prefix, 0) != 0) return std::nullopt;
+  const std::size_t comma = name.find(',', prefix.size());
+  if (comma == std::string::npos || comma == prefix.size() || comma + 1 == name.size())
+    return std::nullopt;
+  return std::pair{name.substr(prefix.size(), comma - prefix.size()), name.substr(comma + 1)};
+}
+
+}  // namespace glc

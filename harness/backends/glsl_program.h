@@ -1,0 +1,26 @@
+// Compiling and linking a vertex + fragment pair. Logs are captured into the result, never
+// printed, so they reach the report whole rather than half-way through a progress table.
+#pragma once
+
+#include <optional>
+
+#include "harness/backends/backend.h"
+#include "harness/backends/builtin_shaders.h"
+#include "harness/backends/gl_api.h"
+
+namespace glc {
+
+// On success program != 0 and is current (glUseProgram); otherwise a compile_error whose
+// message names the stage's file and carries the compiler's or linker's log.
+struct ProgramOrFailure {
+  GLuint program = 0;
+  std::optional<RenderFailure> failure;
+};
+
+ProgramOrFailure build_program(const GlApi& gl, const ShaderPair& sources);
+
+// The glc_* uniforms of harness/shaders/ff_lighting.glsl for one draw's state; a program that
+// does not declare one (a user's shader) simply does not get it.
+void set_state_uniforms(const GlApi& gl, GLuint program, const FixedFunctionState& state);
+
+}  // namespace glc

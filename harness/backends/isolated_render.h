@@ -1,0 +1,41 @@
+// One render of a case by one backend in a child process, so that a driver crash or an endless
+// shader loop becomes a result (crash, timeout) instead of ending the suite (DESIGN.md
+// "backends/").
+//
+// What the runner calls, per case x backend:
+//   if (needs_isolation(backend)) result = render_isolated(case_path, backend, options);
+//   else                          result = make_backend(backend)->render(scene);
+// render_isolated never throws for anything the child does; every outcome is a RenderResult.
+//
+// The child is `PROGRAM render CASE --backend B -o DIR/image.png --worker --info DIR/info.txt
+// --address-space-mib N [--egl-device N]` (cmd_render.cpp), run with stdin from /dev/null,
+// stdout and stderr into files, and GALLIUM_DRIVER (and, for the default EGL device,
+// LIBGL_ALWAYS_SOFTWARE=1) set in its environment: Mesa reads them once per process.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "harness/backends/backend.h"
+
+namespace glc {
+
+struct IsolationOptions {
+  double timeout_seconds = 30;       // then the child is killed (SIGKILL): Kind::timeout
+  long address_space_mib = 4096;     // the child's RLIMIT_AS
+  std::optional<int> egl_device;     // egl only: --egl-device N
+  std::string program = "/proc/self/exe";  // a glconform binary (tests pass their own)
+};
+
+// False for the reference backends, which need no GL and cannot crash a driver.
+bool needs_isolation(const std::string& backend);
+
+RenderResult render_isolated(const std::string& case_path, const std::string& backend,
+                             const IsolationOptions& options = {});
+
+// The environment the child of `backend` runs with: the parent's, with GALLIUM_DRIVER and
+// LIBGL_ALWAYS_SOFTWARE replaced as the backend needs.
+std::vector<std::string> child_environment(const std::string& backend,
+                                           std::optional<int> egl_device);
+
+}  // namespace glc

@@ -1,0 +1,33 @@
+// The backends that render through Mesa (CASE_FORMAT.md "Backends"). Each creates its context
+// per render, replays the Scene (gl_replay.h) and reports GL_RENDERER and GL_VERSION. They run
+// in the calling process; isolated_render.h runs them in a child process instead.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "harness/backends/backend.h"
+#include "harness/backends/builtin_shaders.h"
+#include "harness/backends/osmesa_context.h"
+
+namespace glc {
+
+// osmesa (llvmpipe) and osmesa-softpipe: fixed function through OSMesa.
+std::unique_ptr<Backend> make_osmesa_backend(GalliumDriver driver);
+
+// egl: fixed function through EGL without a surface; device as in egl_context.h.
+std::unique_ptr<Backend> make_egl_backend(std::optional<int> device = std::nullopt);
+
+// glsl-gouraud, glsl-phong: harness/shaders/ on OSMesa llvmpipe.
+std::unique_ptr<Backend> make_glsl_backend(BuiltinProgram program);
+
+// glsl:VERT,FRAG: a user's pair, read from the files at render time (a missing file is a
+// failure of that render, not of the program).
+std::unique_ptr<Backend> make_user_glsl_backend(const std::string& vertex_path,
+                                                const std::string& fragment_path);
+
+// "glsl:a.vert,b.frag" -> {"a.vert", "b.frag"}; nullopt unless the name has that shape.
+std::optional<std::pair<std::string, std::string>> parse_user_glsl_name(const std::string& name);
+
+}  // namespace glc
