@@ -57,6 +57,20 @@ bool any_reflection_specular(const Scene& scene) {
   });
 }
 
+// Lights without lighting are legal GL and are ignored (spec 2.14.1); in a case they are almost
+// always a forgotten `enable: [lighting]`.
+void warn_unlit_lights(const YAML::Node& root, const Scene& scene, const std::string& file,
+                       std::vector<CaseWarning>& warnings) {
+  const YAML::Node lights = root["lights"];
+  const bool lit = std::any_of(scene.draws.begin(), scene.draws.end(),
+                               [](const Draw& d) { return d.state.enable.lighting; });
+  if (!lights || lights.size() == 0 || lit) return;
+  const Location l = location_of(lights);
+  warnings.push_back({file, l.line, l.column,
+                      "lights are listed but no draw enables lighting, so GL ignores them "
+                      "(add lighting to enable)"});
+}
+
 Scene build_scene(const YAML::Node& root, const std::string& file,
                   std::vector<CaseWarning>& warnings) {
   Scene scene;
@@ -68,6 +82,7 @@ Scene build_scene(const YAML::Node& root, const std::string& file,
     context.projection = projection_matrix(p, aspect, file);
   apply_state_keys(root, context.view, context.state, file);
   for (const YAML::Node& draw : root["draws"]) append_draws(draw, context, scene.draws);
+  warn_unlit_lights(root, scene, file, warnings);
   return scene;
 }
 

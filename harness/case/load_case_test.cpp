@@ -291,3 +291,21 @@ TEST_CASE("the YAML 1.2 core schema decides scalars, as editors' language server
             .scene.draws[0]
             .state.front_material.shininess == 16);
 }
+
+TEST_CASE("lights listed without lighting enabled warn: GL ignores them") {
+  const glc::LoadedCase unlit = load_text(std::string("lights: [{index: 0}]\n") + kTriangle);
+  REQUIRE(unlit.warnings.size() == 1);
+  CHECK(unlit.warnings[0].line == 1);
+  CHECK(unlit.warnings[0].column == 9);
+  CHECK(unlit.warnings[0].message ==
+        "lights are listed but no draw enables lighting, so GL ignores them (add lighting to "
+        "enable)");
+  const glc::LoadedCase lit =
+      load_text(std::string("lights: [{index: 0}]\nenable: [lighting]\n") + kTriangle);
+  CHECK(lit.warnings.empty());
+}
+
+TEST_CASE("a list where a name is expected lists the names") {
+  CHECK(error_of(std::string("shade_model: [flat]\n") + kTriangle) ==
+        "1:14: shade_model must be a name, got a list (expected one of: smooth, flat)");
+}

@@ -106,15 +106,20 @@ std::vector<MeshPart> torus_mesh(double major_radius, double minor_radius, int s
   std::vector<MeshPart> parts;
   MeshPart triangles{Primitive::triangles, {}};
   for (int i = 0; i < rings; ++i) {
+    if (primitive == Primitive::triangles) {
+      for (int j = 0; j < sides; ++j)
+        add_quad_as_triangles(triangles.vertices, at(i, j), at(i + 1, j), at(i + 1, j + 1),
+                              at(i, j + 1));
+      continue;
+    }
+    // Quad strip vertices 2j, 2j + 1 are ring i and i + 1 at side j (spec 2.6.1: the quad of
+    // strip vertices 2j, 2j + 1, 2j + 3, 2j + 2 is then counter-clockwise from outside).
     MeshPart strip{Primitive::quad_strip, {}};
     for (int j = 0; j <= sides; ++j) {
       strip.vertices.push_back(at(i, j));
       strip.vertices.push_back(at(i + 1, j));
     }
-    for (int j = 0; j < sides && primitive == Primitive::triangles; ++j)
-      add_quad_as_triangles(triangles.vertices, at(i, j), at(i + 1, j), at(i + 1, j + 1),
-                            at(i, j + 1));
-    if (primitive == Primitive::quad_strip) parts.push_back(std::move(strip));
+    parts.push_back(std::move(strip));
   }
   if (primitive == Primitive::triangles) parts.push_back(std::move(triangles));
   return parts;

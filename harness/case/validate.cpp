@@ -88,8 +88,8 @@ void check_string(const YAML::Node& node, const Spec& spec, const Context& c) {
 
 void check_enumeration(const YAML::Node& node, const Spec& spec, const Context& c) {
   if (!node.IsScalar())
-    fail_at(c, node, c.label + " must be one of the names " + spec.values.front() +
-                         ", ..., got " + describe_node(node));
+    fail_at(c, node, c.label + " must be a name, got " + describe_node(node) +
+                         suggestion("", spec.values));
   const std::string& value = node.Scalar();
   if (std::find(spec.values.begin(), spec.values.end(), value) == spec.values.end())
     fail_at(c, node,
