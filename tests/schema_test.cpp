@@ -45,7 +45,7 @@ const std::set<std::string> kBeyondSchema = {
     "duplicate_top_key",     "duplicate_material_key",  "light_listed_twice",
     "look_at_eye_is_center", "look_at_up_parallel",     "ortho_left_equals_right",
     "rotate_zero_axis",      "primitive_with_mesh",     "reflection_compared_with_osmesa",
-    "nan_diffuse",           "infinite_position"};
+    "nan_diffuse",           "infinite_position",       "duplicate_key_in_flow_mapping"};
 
 }  // namespace
 

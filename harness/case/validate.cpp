@@ -168,7 +168,8 @@ void check_exactly_one(const YAML::Node& node, const Spec& spec, const Context& 
 void check_object(const YAML::Node& node, const Spec& spec, const Context& c) {
   if (!node.IsMap()) fail_at(c, node, c.label + " must be a mapping, got " + describe_node(node));
   for (const auto& entry : node) {
-    if (!entry.first.IsScalar()) fail_at(c, entry.first, "a key must be a plain name");
+    if (!entry.first.IsScalar())
+      fail_at(c, entry.first, "a key must be a plain name, got " + describe_node(entry.first));
     const std::string key = entry.first.Scalar();
     const Field* field = find_field(spec, key);
     if (!field) {

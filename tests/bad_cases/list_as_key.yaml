@@ -1,0 +1,5 @@
+# Bad input: a list used as a key.
+? [size]
+: [64, 64]
+draws:
+  - mesh: {sphere: {}}
