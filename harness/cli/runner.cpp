@@ -52,11 +52,12 @@ class Collector {
       if (fails_run(r.status))
         progress_.note(std::string(status_name(r.status)) + ": " + r.case_info.name + ": " +
                        r.pair() + ": " + r.message);
-    progress_.case_done(records.empty() ? "" : records.front().case_info.name,
-                        worst_status(records));
+    const std::string name = records.empty() ? "" : records.front().case_info.name;
+    const std::string outcome = worst_status(records);
     per_case_[index] = std::move(records);
     ++report_.cases_done;
-    publish();
+    publish();  // before the progress line, so a case reported done is in the report
+    progress_.case_done(name, outcome);
   }
 
   RunReport finish() {
