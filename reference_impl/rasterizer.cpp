@@ -89,7 +89,7 @@ PixelBox TriangleCoverage::bounds(int width, int height) const {
   const double unit = units_per_pixel(profile_);
   const double c0 = centre_of_pixel_zero(profile_);
   // Pixel i's centre is i * unit + c0; keep the pixels whose centres lie in [min, max]. The
-  // clamp to [-1, size] comes first so that far-away guard-band vertices cannot overflow int.
+  // clamp to [-1, size] comes before the conversion so that no vertex can overflow int.
   auto in_pixels = [&](double grid) { return (grid - c0) / unit; };
   auto to_int = [](double v, int size) {
     return static_cast<int>(std::clamp(v, -1.0, static_cast<double>(size)));

@@ -4,6 +4,8 @@
 // edge functions are evaluated exactly at each pixel centre inside the triangle's bounding box;
 // a centre exactly on an edge is decided by the profile's tie rule, which makes two triangles
 // sharing an edge produce each of its pixels exactly once (spec 3.5.1 requires this).
+// On a snapped grid the coordinates are integers; held in doubles they stay below 2^26 for
+// framebuffers up to 2^18 pixels wide, so every edge function is computed exactly.
 #pragma once
 
 #include <array>

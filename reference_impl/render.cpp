@@ -233,15 +233,26 @@ class DrawRenderer {
   }
 
   // The edge mask: pixels whose centre lies within one pixel of an edge of the drawn surface
-  // (an edge only one drawn triangle of this draw has, on the snapped grid).
+  // (an edge only one drawn triangle of this draw has, on the snapped grid). An edge along the
+  // framebuffer's border is left out: no pixel lies beyond it, so coverage cannot differ there.
   void mark_boundary_edges() {
     const CoverageProfile& p = options_.coverage;
     for (const auto& [key, uses] : edge_uses_) {
       if (uses != 1) continue;
       const auto& [ax, ay, bx, by, front] = key;
-      mark_near_segment(grid_to_window(ax, p), grid_to_window(ay, p), grid_to_window(bx, p),
-                        grid_to_window(by, p));
+      const double x0 = grid_to_window(ax, p), y0 = grid_to_window(ay, p);
+      const double x1 = grid_to_window(bx, p), y1 = grid_to_window(by, p);
+      if (!on_border(x0, x1, fb_.width) && !on_border(y0, y1, fb_.height))
+        mark_near_segment(x0, y0, x1, y1);
     }
+  }
+
+  // Both ends within a sub-pixel step (1/256) of the same border line 0 or size.
+  static bool on_border(double a, double b, int size) {
+    constexpr double step = 1.0 / 256;
+    for (const double line : {0.0, static_cast<double>(size)})
+      if (std::abs(a - line) <= step && std::abs(b - line) <= step) return true;
+    return false;
   }
 
   void mark_near_segment(double ax, double ay, double bx, double by) {

@@ -395,21 +395,40 @@ TEST_CASE("the same scene renders bit-identically twice", "[render]") {
   }
 }
 
+int marked(const Image& im) {
+  int n = 0;
+  for (std::uint8_t e : im.edge_mask) n += e;
+  return n;
+}
+
 TEST_CASE("the edge mask marks the drawn surface's outline, not its shared edges", "[render]") {
-  // A quad over the whole 32 x 32 viewport: pixel centres within one pixel of its outline are
-  // the outermost ring (0.5 px away), 124 pixels; the diagonal the quad is split along is an
-  // edge of two triangles of the same draw, so pixels on it stay unmarked.
+  // A quad from window (4, 4) to (28, 28) on 32 x 32: centres within one pixel of its outline
+  // are columns and rows 3 and 4, 27 and 28 over rows and columns 3..28: 26^2 - 22^2 = 192
+  // pixels. The diagonal the quad is split along is an edge of two triangles of the same draw,
+  // so pixels on it stay unmarked.
   Scene s = empty_scene(32, 32);
-  s.draws.push_back(
-      draw_of(Primitive::quads, {vtx(-1, -1, 0), vtx(1, -1, 0), vtx(1, 1, 0), vtx(-1, 1, 0)}));
+  s.draws.push_back(draw_of(Primitive::quads, {vtx(-0.75, -0.75, 0), vtx(0.75, -0.75, 0),
+                                               vtx(0.75, 0.75, 0), vtx(-0.75, 0.75, 0)}));
   const Image im = render(s);
-  int marked = 0;
-  for (std::uint8_t e : im.edge_mask) marked += e;
-  CHECK(marked == 124);
-  CHECK(im.edge_mask[im.index(0, 7)] == 1);
-  CHECK(im.edge_mask[im.index(1, 7)] == 0);
+  CHECK(marked(im) == 192);
+  CHECK(im.edge_mask[im.index(3, 3)] == 1);
+  CHECK(im.edge_mask[im.index(4, 16)] == 1);
+  CHECK(im.edge_mask[im.index(5, 16)] == 0);
+  CHECK(im.edge_mask[im.index(2, 16)] == 0);
   CHECK(im.edge_mask[im.index(16, 16)] == 0);
   CHECK(im.edge_mask[im.index(15, 16)] == 0);
+}
+
+TEST_CASE("the framebuffer's border is no edge, even where a primitive is clipped", "[render]") {
+  // A quad exactly over the viewport and one reaching far outside it: neither outline can
+  // cover differently inside the framebuffer.
+  for (double r : {1.0, 3.0}) {
+    Scene s = empty_scene(32, 32);
+    s.draws.push_back(
+        draw_of(Primitive::quads, {vtx(-r, -r, 0), vtx(r, -r, 0), vtx(r, r, 0), vtx(-r, r, 0)}));
+    INFO("half size " << r);
+    CHECK(marked(render(s)) == 0);
+  }
 }
 
 TEST_CASE("pixels lit from an undefined vertex are marked undefined", "[render]") {
