@@ -1,7 +1,8 @@
 # Probes a zero-length normal with NORMALIZE (spec 2.11.3): normalizing divides by a zero length,
-# which the spec leaves undefined; the case checks the result is a finite, uniform colour, the
-# same on every vertex. Compare extremes/zero_normal, where the same quad is well defined (36).
-description: A zero normal with NORMALIZE enabled; the spec leaves the result undefined.
+# which the spec leaves undefined, so the left quad's colour is whatever the implementation makes
+# of 0/0. The right quad, drawn in the same glBegin with unit normals, must still be exact:
+# 0.04 + 0.1 + 0.8 + 1 saturates to 255. Compare extremes/zero_normal, defined without NORMALIZE.
+description: Zero normals with NORMALIZE are undefined; unit normals next to them stay exact (255).
 size: [64, 64]
 lights:
   - index: 0
@@ -12,7 +13,11 @@ enable: [lighting, normalize]
 draws:
   - primitive: quads
     vertices:
-      - {position: [-1, -1, 0], normal: [0, 0, 0]}
-      - {position: [1, -1, 0]}
-      - {position: [1, 1, 0]}
-      - {position: [-1, 1, 0]}
+      - {position: [-0.9, -0.4, 0], normal: [0, 0, 0]}
+      - {position: [-0.1, -0.4, 0]}
+      - {position: [-0.1, 0.4, 0]}
+      - {position: [-0.9, 0.4, 0]}
+      - {position: [0.1, -0.4, 0], normal: [0, 0, 1]}
+      - {position: [0.9, -0.4, 0]}
+      - {position: [0.9, 0.4, 0]}
+      - {position: [0.1, 0.4, 0]}
