@@ -4,6 +4,8 @@
 // always gives the same bits.
 #include "reference_impl/render.h"
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <tuple>
 #include <vector>

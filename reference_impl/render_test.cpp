@@ -191,6 +191,20 @@ TEST_CASE("depth test LESS keeps the nearer of two overlapping triangles", "[ren
   }
 }
 
+TEST_CASE("depth is stored with the profile's rounding", "[render]") {
+  // Window z of the first triangle is (k + 0.6) / (2^24 - 1), of the second (k + 0.4) / (2^24 -
+  // 1), k = 2^23. llvmpipe rounds: k + 1 stored, then k < k + 1 passes and green is drawn.
+  // softpipe truncates: k stored, then k < k fails and red stays.
+  const double k = 8388608, scale = 16777215;
+  auto ndc = [&](double fraction) { return 2 * (k + fraction) / scale - 1; };
+  Scene s = empty_scene(16, 16);
+  s.draws = {flat_triangle(ndc(0.6), {1, 0, 0, 1}), flat_triangle(ndc(0.4), {0, 1, 0, 1})};
+  RenderOptions o;
+  CHECK(px(render(s, o), 8, 6)[1] == 255);
+  o.coverage = CoverageProfile::softpipe();
+  CHECK(px(render(s, o), 8, 6)[0] == 255);
+}
+
 // A counter-clockwise triangle on the left half, a clockwise one on the right half.
 Scene two_windings(bool two_side) {
   Scene s = empty_scene(64, 32);
