@@ -128,6 +128,11 @@ std::string seconds_text(double seconds) {
   return s.str();
 }
 
+// The child's stderr after a message of ours, when it said anything.
+std::string with_stderr(std::string message, const std::string& child_stderr) {
+  return child_stderr.empty() ? message : message + "\n" + child_stderr;
+}
+
 RenderResult failure(Kind kind, std::string message) {
   RenderResult r;
   r.failure = RenderFailure{kind, std::move(message)};
@@ -139,15 +144,16 @@ RenderResult collect(int status, const TempDir& dir) {
   const std::string child_stderr = read_file(dir.path() + "/stderr");
   if (WIFSIGNALED(status)) {
     const int sig = WTERMSIG(status);
-    return failure(Kind::crash, "killed by signal " + std::to_string(sig) + " (" +
-                                    strsignal(sig) + ")\n" + child_stderr);
+    return failure(Kind::crash, with_stderr("killed by signal " + std::to_string(sig) + " (" +
+                                                strsignal(sig) + ")",
+                                            child_stderr));
   }
   const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   std::optional<RenderResult> info = read_render_info(dir.path() + "/info.txt");
   if (!info)
-    return failure(Kind::other,
-                   "the render exited with code " + std::to_string(code) +
-                       " and left no result\n" + child_stderr);
+    return failure(Kind::other, with_stderr("the render exited with code " +
+                                                std::to_string(code) + " and left no result",
+                                            child_stderr));
   if (code == 0 && !info->failure) {
     try {
       info->image = read_png(dir.path() + "/image.png");
@@ -192,9 +198,10 @@ RenderResult render_isolated(const std::string& case_path, const std::string& ba
   const auto start = std::chrono::steady_clock::now();
   const std::optional<int> status = wait_with_deadline(pid, options.timeout_seconds);
   if (!status)
-    return failure(Kind::timeout, "no result after " + seconds_text(options.timeout_seconds) +
-                                      " s; the render was killed\n" +
-                                      read_file(dir.path() + "/stderr"));
+    return failure(Kind::timeout,
+                   with_stderr("no result after " + seconds_text(options.timeout_seconds) +
+                                   " s; the render was killed",
+                               read_file(dir.path() + "/stderr")));
   RenderResult result = collect(*status, dir);
   if (result.seconds == 0)
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -95,7 +95,7 @@ TEST_CASE("a back-facing quad is lit with -n only under the two-sided light mode
   }
 }
 
-TEST_CASE("the lit sphere: OSMesa and EGL identical, the GLSL equation within 1 LSB of Mesa's") {
+TEST_CASE("the lit sphere: OSMesa and EGL identical and the GLSL equation within 1 LSB of Mesa") {
   const Scene scene = lit_sphere_scene();
   const Image osmesa = rendered(*make_osmesa_backend(GalliumDriver::llvmpipe), scene);
   const Image egl = rendered(*make_egl_backend(), scene);
@@ -150,7 +150,7 @@ struct TempFiles {
   }
 };
 
-TEST_CASE("a user's shader pair: rendered, its compile log reported, a missing file named") {
+TEST_CASE("a user shader pair is rendered and its compile log or missing file reported") {
   const TempFiles files;
   const std::string vert = files.write("ok.vert",
                                        "#version 120\nvoid main() { gl_Position = ftransform(); "
@@ -176,7 +176,7 @@ TEST_CASE("a user's shader pair: rendered, its compile log reported, a missing f
   CHECK(missing.failure->message == "cannot read shader file 'no/such.frag'");
 }
 
-TEST_CASE("glsl:VERT,FRAG names parse into the two paths") {
+TEST_CASE("user glsl backend names parse into the two shader paths") {
   CHECK(parse_user_glsl_name("glsl:a.vert,b.frag") ==
         std::pair<std::string, std::string>{"a.vert", "b.frag"});
   CHECK_FALSE(parse_user_glsl_name("glsl:a.vert"));
@@ -185,7 +185,7 @@ TEST_CASE("glsl:VERT,FRAG names parse into the two paths") {
   CHECK_FALSE(parse_user_glsl_name("glsl-phong"));
 }
 
-TEST_CASE("softpipe after llvmpipe in one process is refused with the reason, not mislabelled") {
+TEST_CASE("softpipe after llvmpipe in one process is refused with the reason and not mislabelled") {
   // Gallium reads GALLIUM_DRIVER once per process (MESA_NOTES.md): the second driver cannot be
   // had here, and must not be reported as if it had rendered.
   rendered(*make_osmesa_backend(GalliumDriver::llvmpipe), quad_scene({0, 0, 1}, {1, 1, 1, 1}));
