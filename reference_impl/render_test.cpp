@@ -246,12 +246,17 @@ TEST_CASE("two-sided lighting gives back-facing polygons the back colour", "[ren
   const int left = 16, right = 48, y = 12;
   // Light 0 shines along -z onto the viewer's side (direction (0, 0, 1)).
   // CCW, n = +z: front material, n . L = 1: red. CW, n = -z: back-facing; the back colour
-  // uses the back material and -n = +z (spec 2.14.1): green.
-  Image im = render(two_windings(true));
-  CHECK(std::vector<int>(px(im, left, y), px(im, left, y) + 3) == std::vector{255, 0, 0});
-  CHECK(std::vector<int>(px(im, right, y), px(im, right, y) + 3) == std::vector{0, 255, 0});
+  // uses the back material and -n = +z (spec 2.14.1): green. Per vertex and per fragment alike.
+  for (Shading shading : {Shading::fixed_function, Shading::phong}) {
+    RenderOptions o;
+    o.shading = shading;
+    const Image both = render(two_windings(true), o);
+    INFO("shading " << int(shading));
+    CHECK(std::vector<int>(px(both, left, y), px(both, left, y) + 3) == std::vector{255, 0, 0});
+    CHECK(std::vector<int>(px(both, right, y), px(both, right, y) + 3) == std::vector{0, 255, 0});
+  }
   // Without two-sided lighting every polygon takes the front colour: n . L = -1 on the right.
-  im = render(two_windings(false));
+  Image im = render(two_windings(false));
   CHECK(std::vector<int>(px(im, right, y), px(im, right, y) + 3) == std::vector{0, 0, 0});
   // front_face cw swaps the roles: the right triangle is front-facing, lit with n = -z: black;
   // the left one is back-facing, lit with the back material and -n = -z: black too.
