@@ -31,8 +31,8 @@ struct Scratch {
   }
 };
 
-const char* kLitSphere = R"(# Every lighting feature on a small sphere: attenuation, spot, local viewer, two-sided,
-# separate specular.
+const char* kLitSphere = R"(# Every lighting feature on a small sphere: attenuation, spot, local
+# viewer, two-sided, separate specular.
 description: A small lit sphere for the isolation tests.
 size: [32, 32]
 light_model: {local_viewer: true, two_side: true, color_control: separate_specular_color}
@@ -169,6 +169,14 @@ TEST_CASE("the child's own failures come back as results with their messages") {
   CHECK(compile.failure->kind == Kind::compile_error);
   CHECK(compile.failure->message.find("broken.frag: compile failed") != std::string::npos);
   CHECK(compile.renderer.rfind("llvmpipe", 0) == 0);
+
+  // RLIMIT_AS reaches the child: 256 MiB is too little even to map libOSMesa (LLVM inside).
+  IsolationOptions small = options();
+  small.address_space_mib = 256;
+  const RenderResult starved = render_isolated(sphere, "osmesa", small);
+  INFO(describe(starved));
+  REQUIRE(starved.failure.has_value());
+  CHECK(starved.failure->message.find("failed to map segment") != std::string::npos);
 
   const std::string bad = scratch.write("bad.yaml", "lights:\n  - index: 9\ndraws: []\n");
   const RenderResult rejected = render_isolated(bad, "osmesa", options());

@@ -14,7 +14,7 @@ namespace glc {
 // One table: the legacy GL 1.x calls the replay makes, the framebuffer-object calls it renders
 // through, and the GL 2.0 shader calls of the GLSL backends.
 #define GLC_GL_FUNCTIONS(X)                                                                   \
-  X(glGetError) X(glGetString) X(glGetIntegerv) X(glEnable) X(glDisable) X(glIsEnabled)        \
+  X(glGetError) X(glGetString) X(glEnable) X(glDisable)                                        \
   X(glViewport) X(glClearColor) X(glClearDepth) X(glClear) X(glDepthRange) X(glDepthFunc)      \
   X(glMatrixMode) X(glLoadMatrixf) X(glLightf) X(glLightfv) X(glMaterialf) X(glMaterialfv)     \
   X(glLightModelfv) X(glLightModeli) X(glColorMaterial) X(glShadeModel) X(glFrontFace)         \

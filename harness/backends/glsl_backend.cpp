@@ -3,6 +3,7 @@
 
 #include "harness/backends/gl_replay.h"
 #include "harness/backends/glsl_program.h"
+#include "harness/backends/glsl_uniforms.h"
 #include "harness/backends/mesa_backends.h"
 
 namespace glc {

@@ -19,8 +19,4 @@ struct ProgramOrFailure {
 
 ProgramOrFailure build_program(const GlApi& gl, const ShaderPair& sources);
 
-// The glc_* uniforms of harness/shaders/ff_lighting.glsl for one draw's state; a program that
-// does not declare one (a user's shader) simply does not get it.
-void set_state_uniforms(const GlApi& gl, GLuint program, const FixedFunctionState& state);
-
 }  // namespace glc

@@ -204,7 +204,8 @@ RenderResult render_isolated(const std::string& case_path, const std::string& ba
                                read_file(dir.path() + "/stderr")));
   RenderResult result = collect(*status, dir);
   if (result.seconds == 0)
-    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    result.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
 

@@ -28,7 +28,8 @@ Difference difference(const Image& a, const Image& b) {
   Difference d;
   for (std::size_t p = 0; p < a.rgba8.size() / 4; ++p) {
     int here = 0;
-    for (int c = 0; c < 4; ++c) here = std::max(here, std::abs(a.rgba8[p * 4 + c] - b.rgba8[p * 4 + c]));
+    for (int c = 0; c < 4; ++c)
+      here = std::max(here, std::abs(a.rgba8[p * 4 + c] - b.rgba8[p * 4 + c]));
     d.max = std::max(d.max, here);
     d.pixels += here > 0;
   }
@@ -72,7 +73,8 @@ TEST_CASE("a quad lit at 54.7 degrees has the closed-form diffuse colour on ever
   const glm::dvec3 light = glm::normalize(glm::dvec3(1, 1, 1));
   const Rgba diffuse(0.8, 0.5, 0.2, 1);
   const double n_dot_VP = light.z;
-  const std::array<int, 4> expected = {to_byte(0.04 + n_dot_VP * 0.8), to_byte(0.04 + n_dot_VP * 0.5),
+  const std::array<int, 4> expected = {to_byte(0.04 + n_dot_VP * 0.8),
+                                       to_byte(0.04 + n_dot_VP * 0.5),
                                        to_byte(0.04 + n_dot_VP * 0.2), 255};
   REQUIRE(expected == std::array<int, 4>{128, 84, 40, 255});
   for (auto& backend : llvmpipe_backends()) {

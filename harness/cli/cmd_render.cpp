@@ -151,7 +151,8 @@ int cmd_render(const Args& argv) {
     return kBadInput;
   }
   if (!args.worker)
-    for (const CaseWarning& w : loaded.warnings) std::fprintf(stderr, "%s\n", w.to_string().c_str());
+    for (const CaseWarning& w : loaded.warnings)
+      std::fprintf(stderr, "%s\n", w.to_string().c_str());
   try {
     const bool isolate = !args.worker && needs_isolation(args.backend);
     return report(args, isolate ? render_isolated(args.case_path, args.backend, args.isolation)
