@@ -128,5 +128,16 @@ TEST_CASE("run: an interrupted run leaves a valid partial report") {
   CHECK_THAT(read_text(dir / "out/report.html"), Catch::Contains("INCOMPLETE"));
 }
 
+TEST_CASE("run: an empty shard passes but an empty selection is bad input") {
+  const fs::path dir = fresh_dir("run_empty");
+  write_text(dir / "cases/demo/a.yaml", sphere_case(kFloatCompare));
+  const CommandResult shard = run_glconform(run_args(dir, "--filter nothing --shard 2/2"));
+  CHECK(shard.exit_code == 0);
+  CHECK(fs::exists(dir / "out/results.json"));
+  const CommandResult none = run_glconform(run_args(dir, "--filter nothing"));
+  CHECK(none.exit_code == 2);
+  CHECK_THAT(none.output, Catch::Contains("no case selected"));
+}
+
 }  // namespace
 }  // namespace glc::test

@@ -50,7 +50,9 @@ int cmd_run(const Args& args) {
   }
   for (const PlannedCase& c : plan)
     for (const CaseWarning& w : c.loaded.warnings) std::fprintf(stderr, "%s\n", w.to_string().c_str());
-  if (plan.empty()) {
+  // An empty shard is normal in a CI matrix wider than a filtered suite; an empty selection
+  // otherwise is a mistake in the paths or the filter.
+  if (plan.empty() && options.selection.shard_count == 1) {
     std::fprintf(stderr, "glconform run: no case selected\n");
     return 2;
   }
