@@ -88,7 +88,8 @@ TEST_CASE("two-sided lighting uses the back material and -n", "[lighting][two_si
   // ambient (0.1, 0, 0), alpha 0.5. Back: -n (.) VP = 1, (0, 0, 0.2 + 0.6), alpha 0.25.
   const LitColors<double> lit = test::light_vertex(d, {0, 0, 0}, {0, 0, -1});
   GLC_CHECK_COLOR(lit.front_primary, Rgba(0.1, 0, 0, 0.5), kExact, "2.14.1 front");
-  GLC_CHECK_COLOR(lit.back_primary, Rgba(0, 0, 0.8, 0.25), kExact, "2.14.1 back: -n, back material");
+  GLC_CHECK_COLOR(lit.back_primary, Rgba(0, 0, 0.8, 0.25), kExact,
+                  "2.14.1 back: -n, back material");
   // One-sided: the back colour is the front colour (spec 2.14.1, the front colour for all).
   d.state.light_model.two_side = false;
   const LitColors<double> one_sided = test::light_vertex(d, {0, 0, 0}, {0, 0, -1});
@@ -96,7 +97,8 @@ TEST_CASE("two-sided lighting uses the back material and -n", "[lighting][two_si
                   "2.14.1 without two-sided lighting");
 }
 
-TEST_CASE("two-sided lighting with separate specular keeps both secondaries", "[lighting][two_side]") {
+TEST_CASE("two-sided lighting with separate specular keeps both secondaries",
+          "[lighting][two_side]") {
   Draw d = test::dark_draw();
   d.state.lights[0].specular = {1, 1, 1, 1};
   d.state.front_material.specular = {0.5, 0, 0, 1};

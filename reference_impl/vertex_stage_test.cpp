@@ -125,8 +125,9 @@ TEST_CASE("the float vertex stage agrees with the double one", "[vertex]") {
   Vertex v;
   v.position = {0.3, -1.2, 2.5, 1};
   v.normal = {0.2, 0.9, -0.4};
-  const auto d = transform_vertex(make_vertex_transform<double>(modelview, glm::dmat4(1.0), normalize), v);
-  const auto f = transform_vertex(make_vertex_transform<float>(modelview, glm::dmat4(1.0), normalize), v);
+  const glm::dmat4 identity(1.0);
+  const auto d = transform_vertex(make_vertex_transform<double>(modelview, identity, normalize), v);
+  const auto f = transform_vertex(make_vertex_transform<float>(modelview, identity, normalize), v);
   // Float carries 24 bits: a few ulp of values of order 1 is about 1e-6.
   GLC_CHECK_COLOR(glm::dvec4(f.eye_normal, 0), glm::dvec4(d.eye_normal, 0), 1e-6, "2.11.3");
   GLC_CHECK_COLOR(glm::dvec4(f.eye_position), d.eye_position, 1e-5, "2.11");
