@@ -10,6 +10,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "harness/backends/dynamic_library.h"
 #include "harness/backends/mesa_backends.h"
 #include "harness/backends/test_scenes.h"
 
@@ -197,6 +198,28 @@ TEST_CASE("softpipe after llvmpipe in one process is refused with the reason and
   INFO(r.failure->message);
   CHECK(r.failure->kind == RenderFailure::Kind::not_supported);
   CHECK(r.failure->message.find("once per process") != std::string::npos);
+}
+
+}  // namespace
+}  // namespace glc
+
+namespace glc {
+namespace {
+
+TEST_CASE("a missing library or device is a reason and never a crash") {
+  const DynamicLibrary missing({"libglconform-no-such-library.so.1"});
+  CHECK_FALSE(missing.loaded());
+  CHECK(missing.error().find("libglconform-no-such-library.so.1") != std::string::npos);
+  CHECK(missing.symbol("anything") == nullptr);
+
+  const Scene scene = quad_scene({0, 0, 1}, {0.8, 0.8, 0.8, 1});
+  const RenderResult device0 = make_egl_backend(0)->render(scene);
+  INFO((device0.failure ? device0.failure->message : device0.renderer));
+  CHECK(device0.image.has_value());  // every EGL_EXT_device_enumeration lists at least one
+  const RenderResult absent = make_egl_backend(99)->render(scene);
+  REQUIRE(absent.failure.has_value());
+  CHECK(absent.failure->kind == RenderFailure::Kind::not_supported);
+  CHECK(absent.failure->message.rfind("no EGL device 99 (this machine has ", 0) == 0);
 }
 
 }  // namespace
