@@ -94,8 +94,7 @@ void write_comparison_images(ComparisonRecord& rec, const PlannedComparison& p,
 void apply_deviation(ComparisonRecord& rec) {
   if (rec.deviation_reason.empty()) return;
   if (rec.status == Status::fail) {
-    rec.status = Status::expected_fail;
-    rec.message = "known deviation: " + rec.deviation_reason + "; " + rec.message;
+    rec.status = Status::expected_fail;  // the reason travels in deviation_reason, shown apart
   } else if (rec.status == Status::pass) {
     rec.status = Status::unexpected_pass;
     rec.message = "known deviation no longer reproduces (" + rec.deviation_reason +
