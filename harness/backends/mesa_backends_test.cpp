@@ -200,12 +200,6 @@ TEST_CASE("softpipe after llvmpipe in one process is refused with the reason and
   CHECK(r.failure->message.find("once per process") != std::string::npos);
 }
 
-}  // namespace
-}  // namespace glc
-
-namespace glc {
-namespace {
-
 TEST_CASE("a missing library or device is a reason and never a crash") {
   const DynamicLibrary missing({"libglconform-no-such-library.so.1"});
   CHECK_FALSE(missing.loaded());
