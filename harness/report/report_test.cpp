@@ -103,6 +103,19 @@ TEST_CASE("JUnit has one testcase per comparison, classname the case folder") {
   CHECK_THAT(xml, Catch::Contains("[[ATTACHMENT|/tmp/glc-report-test/images/spot/b/heat.png]]"));
 }
 
+TEST_CASE("JUnit reports expected failures as skipped and unexpected passes as failures") {
+  RunReport report = sample();
+  report.records[0].status = Status::expected_fail;
+  report.records[0].deviation_reason = "back colour material";
+  report.records[1].status = Status::unexpected_pass;
+  report.records[1].deviation_reason = "stale record";
+  const std::string xml = junit_xml(report);
+  CHECK_THAT(xml, Catch::Contains("<skipped message=\"expected failure: back colour material\">"));
+  CHECK_THAT(xml, Catch::Contains(
+                      "<failure message=\"unexpected pass of a known deviation: stale record\">"));
+  CHECK(report.any_run_failure());
+}
+
 TEST_CASE("the summary has one row per backend pair with the worst case") {
   const std::string table = summary_table(sample());
   CHECK_THAT(table, Catch::Contains("reference vs osmesa"));
