@@ -1,3 +1,4 @@
+add_subdirectory(text)
 add_subdirectory(image)
 add_subdirectory(case)
 add_subdirectory(compare)

@@ -3,28 +3,9 @@
 #include <cstdio>
 
 #include "harness/case/validate.h"
+#include "harness/text/escape.h"
 
 namespace glc {
-namespace {
-
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char escape[8];
-      std::snprintf(escape, sizeof escape, "\\u%04x", c);
-      out += escape;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
-}  // namespace
 
 Json Json::object() { return Json{}; }
 
@@ -69,7 +50,7 @@ std::string Json::dump(int indent) const {
   const std::string inner(indent + 2, ' ');
   const std::string outer(indent, ' ');
   switch (type_) {
-    case Type::string: return quoted(text_);
+    case Type::string: return json_string(text_);
     case Type::number:
     case Type::boolean: return text_;
     case Type::array: {
@@ -83,7 +64,7 @@ std::string Json::dump(int indent) const {
       if (members_.empty()) return "{}";
       std::string out = "{\n";
       for (std::size_t i = 0; i < members_.size(); ++i)
-        out += inner + quoted(members_[i].first) + ": " + members_[i].second.dump(indent + 2) +
+        out += inner + json_string(members_[i].first) + ": " + members_[i].second.dump(indent + 2) +
                (i + 1 < members_.size() ? ",\n" : "\n");
       return out + outer + "}";
     }

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <map>
 
-#include "harness/report/escape.h"
+#include "harness/text/escape.h"
 #include "harness/report/html_assets.h"
 #include "harness/report/stats_text.h"
 

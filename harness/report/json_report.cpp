@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <map>
 
-#include "harness/report/escape.h"
+#include "harness/text/escape.h"
 #include "harness/report/stats_text.h"
 
 namespace glc {

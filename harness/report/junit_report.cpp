@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <map>
 
-#include "harness/report/escape.h"
+#include "harness/text/escape.h"
 #include "harness/report/stats_text.h"
 
 namespace glc {

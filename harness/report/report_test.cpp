@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include "harness/report/escape.h"
+#include "harness/text/escape.h"
 #include "harness/report/feature_labels.h"
 #include "harness/report/html_report.h"
 #include "harness/report/json_report.h"

@@ -1,4 +1,4 @@
-#include "harness/report/escape.h"
+#include "harness/text/escape.h"
 
 #include <cstdio>
 
