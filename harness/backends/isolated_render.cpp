@@ -19,6 +19,7 @@
 #include "harness/backends/reference_backend.h"
 #include "harness/backends/render_info.h"
 #include "harness/image/png_io.h"
+#include "harness/image/raw_image.h"
 
 extern char** environ;
 
@@ -58,13 +59,14 @@ std::string read_file(const std::string& path) {
 std::vector<std::string> child_arguments(const std::string& case_path,
                                          const std::string& backend,
                                          const IsolationOptions& options, const TempDir& dir) {
-  std::vector<std::string> args = {options.program,
+  std::vector<std::string> args = {options.program.empty() ? default_worker_program()
+                                                           : options.program,
                                    "render",
                                    case_path,
                                    "--backend",
                                    backend,
                                    "-o",
-                                   dir.path() + "/image.png",
+                                   dir.path() + "/image.rgba",
                                    "--worker",
                                    "--info",
                                    dir.path() + "/info.txt",
@@ -156,7 +158,9 @@ RenderResult collect(int status, const TempDir& dir) {
                                             child_stderr));
   if (code == 0 && !info->failure) {
     try {
-      info->image = read_png(dir.path() + "/image.png");
+      // The worker writes the raw format; a stand-in program may leave a PNG instead.
+      const std::string raw = dir.path() + "/image.rgba";
+      info->image = fs::exists(raw) ? read_raw_image(raw) : read_png(dir.path() + "/image.png");
     } catch (const std::exception& e) {
       info->failure = RenderFailure{Kind::other, e.what()};
     }
@@ -167,6 +171,16 @@ RenderResult collect(int status, const TempDir& dir) {
 bool starts_with(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
 
 }  // namespace
+
+std::string default_worker_program() {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path worker = self.parent_path() / "glconform-worker";
+    if (fs::exists(worker, ec)) return worker.string();
+  }
+  return "/proc/self/exe";
+}
 
 bool needs_isolation(const std::string& backend) { return !is_reference_backend(backend); }
 

@@ -7,7 +7,7 @@
 //   else                          result = make_backend(backend)->render(scene);
 // render_isolated never throws for anything the child does; every outcome is a RenderResult.
 //
-// The child is `PROGRAM render CASE --backend B -o DIR/image.png --worker --info DIR/info.txt
+// The child is `PROGRAM render CASE --backend B -o DIR/image.rgba --worker --info DIR/info.txt
 // --address-space-mib N [--egl-device N]` (cmd_render.cpp), run with stdin from /dev/null,
 // stdout and stderr into files, and GALLIUM_DRIVER (and, for the default EGL device,
 // LIBGL_ALWAYS_SOFTWARE=1) set in its environment: Mesa reads them once per process.
@@ -24,8 +24,13 @@ struct IsolationOptions {
   double timeout_seconds = 30;       // then the child is killed (SIGKILL): Kind::timeout
   long address_space_mib = 4096;     // the child's RLIMIT_AS
   std::optional<int> egl_device;     // egl only: --egl-device N
-  std::string program = "/proc/self/exe";  // a glconform binary (tests pass their own)
+  // The child program: empty means glconform-worker beside this executable (which starts
+  // without OpenImageIO), else this executable itself. Tests pass their own.
+  std::string program;
 };
+
+// The program an empty IsolationOptions::program stands for.
+std::string default_worker_program();
 
 // False for the reference backends, which need no GL and cannot crash a driver.
 bool needs_isolation(const std::string& backend);
