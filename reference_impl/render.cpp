@@ -72,14 +72,21 @@ struct Framebuffer {
   std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * width + x; }
 };
 
-// An edge of a rasterized triangle on the coverage grid, endpoints in lexicographic order; an
-// edge met twice in one draw with the same facing is interior to the drawn surface.
+// An edge of a rasterized triangle on the coverage grid, endpoints in lexicographic order. An
+// edge met twice in one draw with the same facing and the same colours on both sides is
+// interior to a continuously shaded surface: moving it by a pixel changes nothing visible.
 using EdgeKey = std::tuple<double, double, double, double, bool>;
 
-EdgeKey edge_key(GridPoint a, GridPoint b, bool front) {
-  if (std::tie(b.x, b.y) < std::tie(a.x, a.y)) std::swap(a, b);
-  return {a.x, a.y, b.x, b.y, front};
-}
+// What the first triangle to meet an edge carried along it, to tell a second one that meets
+// it with other colours (flat shading, or a mesh whose faces do not share vertices, such as a
+// cube's) from a continuation of the same surface.
+template <typename Real>
+struct EdgeUse {
+  int uses = 0;
+  bool discontinuous = false;
+  std::array<Real, kMaxVaryings> first{}, second{};  // varyings at the lower, higher endpoint
+  RVec4<Real> flat_color{Real(0)};
+};
 
 // One polygon after clipping and the viewport, with what every fragment of it shares.
 template <typename Real>
@@ -180,9 +187,27 @@ class DrawRenderer {
     for (int i = 0; i < 3; ++i) grid[i] = snap_point(tri[i]->x, tri[i]->y, profile);
     const TriangleCoverage coverage(grid, profile);
     if (coverage.empty()) return;
-    for (int i = 0; i < 3; ++i) ++edge_uses_[edge_key(grid[i], grid[(i + 1) % 3], w.front)];
+    for (int i = 0; i < 3; ++i) count_edge(grid, tri, i, w);
     rasterize_triangle(coverage, fb_.width, fb_.height,
                        [&](int x, int y) { fragment(tri, w, x, y); });
+  }
+
+  void count_edge(const std::array<GridPoint, 3>& grid,
+                  const std::array<const WindowVertex<Real>*, 3>& tri, int i,
+                  const WindowPolygon<Real>& w) {
+    int a = i, b = (i + 1) % 3;
+    if (std::tie(grid[b].x, grid[b].y) < std::tie(grid[a].x, grid[a].y)) std::swap(a, b);
+    EdgeUse<Real>& use =
+        edge_uses_[EdgeKey{grid[a].x, grid[a].y, grid[b].x, grid[b].y, w.front}];
+    if (use.uses++ == 0) {
+      use.first = tri[a]->varyings;
+      use.second = tri[b]->varyings;
+      use.flat_color = w.flat_color;
+      return;
+    }
+    if (flat_ ? use.flat_color != w.flat_color
+              : use.first != tri[a]->varyings || use.second != tri[b]->varyings)
+      use.discontinuous = true;
   }
 
   // Per-fragment operations: interpolation (spec 3.5.1), shading, colour sum (3.9), depth test
@@ -234,13 +259,14 @@ class DrawRenderer {
                 : color_sum(clamped(l.front_primary), clamped(l.front_secondary));
   }
 
-  // The edge mask: pixels whose centre lies within one pixel of an edge of the drawn surface
-  // (an edge only one drawn triangle of this draw has, on the snapped grid). An edge along the
-  // framebuffer's border is left out: no pixel lies beyond it, so coverage cannot differ there.
+  // The edge mask: pixels whose centre lies within one pixel of an edge across which the
+  // picture may jump (an edge only one drawn triangle of this draw has, on the snapped grid, or
+  // one whose two triangles carry different colours along it). An edge along the framebuffer's
+  // border is left out: no pixel lies beyond it, so coverage cannot differ there.
   void mark_boundary_edges() {
     const CoverageProfile& p = options_.coverage;
-    for (const auto& [key, uses] : edge_uses_) {
-      if (uses != 1) continue;
+    for (const auto& [key, use] : edge_uses_) {
+      if (use.uses == 2 && !use.discontinuous) continue;
       const auto& [ax, ay, bx, by, front] = key;
       const double x0 = grid_to_window(ax, p), y0 = grid_to_window(ay, p);
       const double x1 = grid_to_window(bx, p), y1 = grid_to_window(by, p);
@@ -284,7 +310,7 @@ class DrawRenderer {
   bool flat_;  // shade_model flat under fixed-function shading (spec 2.14.7)
   std::vector<EyeVertex<Real>> eye_;
   std::vector<LitColors<Real>> lit_;
-  std::map<EdgeKey, int> edge_uses_;
+  std::map<EdgeKey, EdgeUse<Real>> edge_uses_;
 };
 
 template <typename Real>

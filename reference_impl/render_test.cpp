@@ -438,6 +438,35 @@ TEST_CASE("the edge mask marks the drawn surface's outline, not its shared edges
   CHECK(im.edge_mask[im.index(15, 16)] == 0);
 }
 
+TEST_CASE("the edge mask marks shared edges across which the colour jumps", "[render]") {
+  // The quad of the test above as a two-triangle strip: the diagonal v1-v2 from window (4, 4)
+  // to (28, 28) is shared. Pixel (16, 15) has its centre 0.71 px from it.
+  const std::vector<Vertex> strip = {vtx(-0.75, 0.75, 0, numbered(0)), vtx(-0.75, -0.75, 0,
+                                     numbered(1)), vtx(0.75, 0.75, 0, numbered(2)),
+                                     vtx(0.75, -0.75, 0, numbered(3))};
+  Scene smooth = empty_scene(32, 32);
+  smooth.draws.push_back(draw_of(Primitive::triangle_strip, strip));
+  const Image sm = render(smooth);
+  CHECK(sm.edge_mask[sm.index(16, 15)] == 0);
+
+  // Flat shading: the two triangles take vertices 2 and 3's colours, so the diagonal is a jump.
+  Scene flat = smooth;
+  flat.draws[0].state.shade_model = ShadeModel::flat;
+  const Image f = render(flat);
+  CHECK(f.edge_mask[f.index(16, 15)] == 1);
+  CHECK(marked(f) > 192);
+
+  // Smooth, but the second triangle does not share the first's vertices (as a cube's faces do
+  // not): other colours along the same edge make it a jump too.
+  Scene split = empty_scene(32, 32);
+  split.draws.push_back(draw_of(
+      Primitive::triangles,
+      {strip[0], strip[1], strip[2], vtx(-0.75, -0.75, 0, numbered(5)),
+       vtx(0.75, -0.75, 0, numbered(6)), vtx(0.75, 0.75, 0, numbered(7))}));
+  const Image sp = render(split);
+  CHECK(sp.edge_mask[sp.index(16, 15)] == 1);
+}
+
 TEST_CASE("the framebuffer's border is no edge, even where a primitive is clipped", "[render]") {
   // A quad exactly over the viewport and one reaching far outside it: neither outline can
   // cover differently inside the framebuffer.
