@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include <catch2/catch.hpp>
+#include <unistd.h>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "harness/case/load_case.h"
@@ -12,7 +13,8 @@ namespace {
 
 // Writes `text` to a temporary case file and loads it.
 glc::LoadedCase load_text(const std::string& text, const std::string& file = "inline.yaml") {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "glc_case_test";
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                     ("glc_case_test." + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   const std::filesystem::path path = dir / file;
   std::ofstream(path) << text;
@@ -236,7 +238,8 @@ draws:
 }
 
 TEST_CASE("the name is the path under the cases root; tags start with the folder") {
-  const std::filesystem::path root = std::filesystem::temp_directory_path() / "glc_case_root";
+  const std::filesystem::path root = std::filesystem::temp_directory_path() /
+                                      ("glc_case_root." + std::to_string(getpid()));
   std::filesystem::create_directories(root / "spot");
   const std::filesystem::path path = root / "spot" / "edge.yaml";
   std::ofstream(path) << "tags: [cone, spot]\n" << kTriangle;

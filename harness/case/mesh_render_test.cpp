@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include <catch2/catch.hpp>
+#include <unistd.h>
 
 #include "harness/case/load_case.h"
 #include "reference_impl/render.h"
@@ -29,7 +30,8 @@ std::string mesh_case(const std::string& mesh, const std::string& culled, int an
 // The red channel at GL window pixel (x, y).
 int red_at(const std::string& text, int x = 16, int y = 16) {
   const std::filesystem::path path =
-      std::filesystem::temp_directory_path() / "glc_mesh_render_test.yaml";
+      std::filesystem::temp_directory_path() /
+      ("glc_mesh_render_test." + std::to_string(getpid()) + ".yaml");
   std::ofstream(path) << text;
   const glc::Image image = glc::render(glc::load_case(path.string()).scene);
   return image.pixel(x, y)[0];

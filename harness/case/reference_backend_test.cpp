@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include <catch2/catch.hpp>
+#include <unistd.h>
 
 #include "harness/backends/backend.h"
 #include "harness/backends/reference_backend.h"
@@ -15,7 +16,8 @@ namespace {
 
 glc::Scene specular_sphere() {
   const std::filesystem::path path =
-      std::filesystem::temp_directory_path() / "glc_reference_backend_test.yaml";
+      std::filesystem::temp_directory_path() /
+      ("glc_reference_backend_test." + std::to_string(getpid()) + ".yaml");
   std::ofstream(path) << R"(
 size: [48, 48]
 projection: {ortho: {left: -1.2, right: 1.2, bottom: -1.2, top: 1.2, near: -2, far: 2}}

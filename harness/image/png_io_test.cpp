@@ -2,13 +2,15 @@
 
 #include <OpenImageIO/imageio.h>
 #include <catch2/catch.hpp>
+#include <unistd.h>
 
 #include <filesystem>
 
 namespace {
 
 std::string temp_path(const char* name) {
-  return (std::filesystem::temp_directory_path() / name).string();
+  // Per process: ctest runs test cases in parallel processes.
+  return (std::filesystem::temp_directory_path() / (std::to_string(getpid()) + "." + name)).string();
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "harness/image/raw_image.h"
 
 #include <catch2/catch.hpp>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -8,7 +9,8 @@
 namespace {
 
 std::string temp_path(const char* name) {
-  return (std::filesystem::temp_directory_path() / name).string();
+  // Per process: ctest runs test cases in parallel processes.
+  return (std::filesystem::temp_directory_path() / (std::to_string(getpid()) + "." + name)).string();
 }
 
 }  // namespace
