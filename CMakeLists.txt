@@ -10,6 +10,10 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# Every program and test links only the shared libraries it calls: a test that never writes a
+# PNG then starts without OpenImageIO's ~250 libraries (0.34 s a start here), and ctest starts
+# each test case as its own process.
+add_link_options(LINKER:--as-needed)
 if("$ENV{CI}" STREQUAL "true")
   add_compile_options(-Werror)
 endif()

@@ -1,6 +1,9 @@
 #include "harness/cli/case_runner.h"
 
+#include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <map>
 
@@ -102,8 +105,18 @@ void apply_deviation(ComparisonRecord& rec) {
   }
 }
 
+// The clear colour as the 8-bit value every backend stores (clamp, then round(c * 255)).
+std::array<std::uint8_t, 4> clear_rgba8(const Scene& scene) {
+  std::array<std::uint8_t, 4> out{};
+  for (int c = 0; c < 4; ++c)
+    out[c] = static_cast<std::uint8_t>(
+        std::nearbyint(std::clamp(scene.clear_color[c], 0.0, 1.0) * 255.0));
+  return out;
+}
+
 void judge_images(ComparisonRecord& rec, const PlannedComparison& p, const Image& expected,
-                  const Image& actual, const fs::path& out_dir, const std::string& case_name) {
+                  const Image& actual, const fs::path& out_dir, const LoadedCase& loaded) {
+  const std::string& case_name = loaded.name;
   const auto start = std::chrono::steady_clock::now();
   const CompareResult result = compare(expected, actual, p.tolerance);
   rec.compare_seconds =
@@ -117,6 +130,7 @@ void judge_images(ComparisonRecord& rec, const PlannedComparison& p, const Image
   }
   rec.compared = true;
   rec.stats = result.stats;
+  rec.stats.coverage_mismatch = count_coverage_mismatch(expected, actual, clear_rgba8(loaded.scene));
   rec.status = result.verdict == Verdict::fail ? Status::fail : Status::pass;
   rec.message = stats_text(result.stats, p.tolerance);
   try {
@@ -149,7 +163,7 @@ ComparisonRecord judge(const PlannedCase& planned, const PlannedComparison& p,
   if (e.result.failure || a.result.failure)
     judge_failed_render(rec, e, a);
   else
-    judge_images(rec, p, *e.result.image, *a.result.image, out_dir, planned.loaded.name);
+    judge_images(rec, p, *e.result.image, *a.result.image, out_dir, planned.loaded);
   apply_deviation(rec);
   return rec;
 }

@@ -113,6 +113,18 @@ CompareResult compare(const Image& expected, const Image& actual, const Toleranc
   return r;
 }
 
+long count_coverage_mismatch(const Image& expected, const Image& actual,
+                             const std::array<std::uint8_t, 4>& clear) {
+  if (expected.width != actual.width || expected.height != actual.height) return -1;
+  auto is_clear = [&](const std::uint8_t* p) {
+    return p[0] == clear[0] && p[1] == clear[1] && p[2] == clear[2] && p[3] == clear[3];
+  };
+  long mismatches = 0;
+  for (std::size_t i = 0; i + 3 < expected.rgba8.size(); i += 4)
+    if (is_clear(&expected.rgba8[i]) != is_clear(&actual.rgba8[i])) ++mismatches;
+  return mismatches;
+}
+
 const char* verdict_name(Verdict verdict) {
   switch (verdict) {
     case Verdict::pass: return "pass";

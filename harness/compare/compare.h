@@ -36,6 +36,9 @@ struct CompareStats {
   long over_threshold = 0;  // compared pixels with difference > threshold
   long edge_excused = 0;    // of those, excused by the position-deviation check
   long failing = 0;         // over_threshold - edge_excused
+  // Pixels that one image covers and the other leaves at the clear colour: coverage
+  // disagreement apart from shading. -1 when not computed (no clear colour known).
+  long coverage_mismatch = -1;
 
   double failing_share() const { return compared ? static_cast<double>(failing) / compared : 0; }
   double over_threshold_share() const {
@@ -64,5 +67,11 @@ struct CompareResult {
 CompareResult compare(const Image& expected, const Image& actual, const Tolerance& tolerance);
 
 const char* verdict_name(Verdict verdict);
+
+// Pixels where exactly one of the two images holds `clear` (all four channels): one side drew
+// there and the other did not. With GL's default clear colour (0, 0, 0, 0) and opaque
+// materials, a drawn pixel always differs from the clear colour in alpha.
+long count_coverage_mismatch(const Image& expected, const Image& actual,
+                             const std::array<std::uint8_t, 4>& clear);
 
 }  // namespace glc

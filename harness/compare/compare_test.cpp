@@ -151,3 +151,14 @@ TEST_CASE("the heatmap colours the largest difference red and dims matching pixe
 
 }  // namespace
 }  // namespace glc
+
+TEST_CASE("coverage mismatch counts pixels drawn in exactly one image", "[compare]") {
+  glc::Image a(4, 1), b(4, 1);  // all (0, 0, 0, 0): GL's default clear colour
+  a.pixel(0, 0)[3] = 255;       // drawn black in a only
+  a.pixel(1, 0)[0] = b.pixel(1, 0)[0] = 9;  // drawn in both, shading differs: not coverage
+  a.pixel(1, 0)[3] = b.pixel(1, 0)[3] = 255;
+  b.pixel(2, 0)[1] = 1;  // drawn in b only
+  CHECK(glc::count_coverage_mismatch(a, b, {0, 0, 0, 0}) == 2);
+  CHECK(glc::count_coverage_mismatch(a, a, {0, 0, 0, 0}) == 0);
+  CHECK(glc::count_coverage_mismatch(a, glc::Image(3, 1), {0, 0, 0, 0}) == -1);
+}

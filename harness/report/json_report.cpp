@@ -47,6 +47,7 @@ std::string stats_json(const CompareStats& s) {
          ", \"over_threshold\": " + std::to_string(s.over_threshold) +
          ", \"edge_excused\": " + std::to_string(s.edge_excused) +
          ", \"failing\": " + std::to_string(s.failing) +
+         ", \"coverage_mismatch\": " + std::to_string(s.coverage_mismatch) +
          ", \"failing_share\": " + number(s.failing_share()) + "}";
 }
 
