@@ -23,7 +23,7 @@ expect:
         calculate_light_attenuation: SLT(cos_cutoff, PV . s), i.e. cos_cutoff < PV . s;
         measured with Mesa 22.3.6 llvmpipe at window (63, 63): 10 against 201.
     - backend: egl
-      reason: The same strict cone test as osmesa (llvmpipe through EGL): 10, not 201.
+      reason: The same strict cone test as osmesa (llvmpipe through EGL), 10 and not 201.
       evidence: spec 2.14.1; ffvertex_prog.c SLT; measured with Mesa 22.3.6 llvmpipe via EGL at (63, 63).
     - backend: osmesa-softpipe
       reason: The same strict cone test (ffvertex_prog.c is shared by every gallium driver).
