@@ -1,7 +1,5 @@
 #include "harness/case/json_writer.h"
 
-#include <cstdio>
-
 #include "harness/case/validate.h"
 #include "harness/text/escape.h"
 
