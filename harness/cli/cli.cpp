@@ -23,8 +23,12 @@ constexpr Command kCommands[] = {
     {"goldens", cmd_goldens, "goldens --check | --update\n      reference images vs goldens/"},
     {"grade", cmd_grade,
      "grade SUBMISSIONS --rubric R --out DIR [-j N]\n      one report per student, a class CSV"},
-    {"bench", cmd_bench, "bench [...]\n      speed vs accuracy sweep, CSV"},
-    {"view", cmd_view, "view CASE\n      interactive window, reloads the case on save"},
+    {"bench", cmd_bench,
+     "bench [CASES...] [--backends A,B] [--repeat N] [--size WxH] [--out DIR]\n      speed vs "
+     "accuracy sweep: DIR/bench.csv, DIR/bench.svg and a table of time ratios to the reference"},
+    {"view", cmd_view,
+     "view CASE [--backend B] [--frames N] [--screenshot OUT.png]\n      interactive window, "
+     "reloads the case on save; keys 1-9 backend, D diff, Esc quit"},
 };
 
 void print_usage(std::FILE* out) {

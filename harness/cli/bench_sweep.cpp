@@ -1,0 +1,110 @@
+#include "harness/cli/bench_sweep.h"
+
+#include <map>
+
+#include "harness/backends/isolated_render.h"
+#include "harness/backends/reference_backend.h"
+#include "harness/backends/render_info.h"
+#include "harness/cli/bench_child.h"
+
+namespace glc {
+namespace {
+
+bool is_phong(const std::string& backend) {
+  return backend == "reference-phong" || backend == "reference-phong-float" ||
+         backend == "glsl-phong";
+}
+
+CoverageProfile coverage_of(const RenderVariant& v) {
+  return v.softpipe_coverage ? CoverageProfile::softpipe() : CoverageProfile::llvmpipe();
+}
+
+TimedRender time_backend(const LoadedCase& loaded, const Scene& scene, const std::string& backend,
+                         const BenchOptions& options) {
+  if (loaded.expect.reference_only && !renders_reflection_specular(backend)) {
+    TimedRender refused;
+    refused.failure = RenderFailure{RenderFailure::Kind::not_supported,
+                                    "cannot render specular_model: reflection (GL uses the half "
+                                    "vector, spec 2.14.1)"};
+    return refused;
+  }
+  if (needs_isolation(backend))
+    return time_in_child(loaded.path, backend, options.repeat, options.size);
+  std::unique_ptr<Backend> b = make_backend(backend);
+  return time_renders(*b, scene, options.repeat);
+}
+
+// The accuracy references of one case, each rendered once (the reference is deterministic).
+class ReferenceImages {
+ public:
+  explicit ReferenceImages(const Scene& scene) : scene_(scene) {}
+
+  void remember(const RenderVariant& v, const Image& image) { images_.emplace(v.label(), image); }
+
+  const Image& get(const RenderVariant& v) {
+    auto it = images_.find(v.label());
+    if (it != images_.end()) return it->second;
+    RenderResult r = make_reference_backend(v.backend, coverage_of(v))->render(scene_);
+    if (r.failure) throw std::runtime_error(v.label() + ": " + r.failure->message);
+    return images_.emplace(v.label(), std::move(*r.image)).first->second;
+  }
+
+ private:
+  const Scene& scene_;
+  std::map<std::string, Image> images_;
+};
+
+void print_progress(std::FILE* out, const std::string& name, const BenchRow& row) {
+  if (row.failure)
+    std::fprintf(out, "bench: %s x %s: %s: %s\n", name.c_str(), row.backend.c_str(),
+                 failure_kind_name(row.failure->kind), row.failure->message.c_str());
+  else
+    std::fprintf(out, "bench: %s x %s: median %.3f ms, max difference %d LSB\n", name.c_str(),
+                 row.backend.c_str(), row.timing->median * 1000, row.accuracy.max_difference);
+  std::fflush(out);
+}
+
+BenchRow make_row(const std::string& backend, const TimedRender& timed,
+                  ReferenceImages& references) {
+  BenchRow row;
+  row.backend = backend;
+  row.accuracy_reference = accuracy_reference_for(backend);
+  if (timed.failure) {
+    row.failure = timed.failure;
+    return row;
+  }
+  row.timing = summarize(timed.seconds);
+  row.renderer = timed.renderer;
+  row.accuracy = compare(references.get(row.accuracy_reference), *timed.image, {1, 0}).stats;
+  return row;
+}
+
+}  // namespace
+
+RenderVariant accuracy_reference_for(const std::string& backend) {
+  return {is_phong(backend) ? "reference-phong" : "reference", backend == "osmesa-softpipe"};
+}
+
+BenchCase bench_case(const LoadedCase& loaded, const BenchOptions& options,
+                     std::FILE* progress) {
+  Scene scene = loaded.scene;
+  apply_size(scene, options.size);
+  BenchCase result{loaded.name, scene.width, scene.height, options.repeat, std::nullopt, {}};
+  ReferenceImages references(scene);
+  // The reference is timed first, whether or not it is listed, so every ratio has its
+  // denominator from this run.
+  const TimedRender reference = time_backend(loaded, scene, "reference", options);
+  if (!reference.failure) {
+    result.reference = summarize(reference.seconds);
+    references.remember(accuracy_reference_for("reference"), *reference.image);
+  }
+  for (const std::string& backend : options.backends) {
+    const TimedRender timed =
+        backend == "reference" ? reference : time_backend(loaded, scene, backend, options);
+    result.rows.push_back(make_row(backend, timed, references));
+    print_progress(progress, result.name, result.rows.back());
+  }
+  return result;
+}
+
+}  // namespace glc
