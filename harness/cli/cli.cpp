@@ -27,8 +27,8 @@ constexpr Command kCommands[] = {
      "bench [CASES...] [--backends A,B] [--repeat N] [--size WxH] [--out DIR]\n      speed vs "
      "accuracy sweep: DIR/bench.csv, DIR/bench.svg and a table of time ratios to the reference"},
     {"view", cmd_view,
-     "view CASE [--backend B] [--frames N] [--screenshot OUT.png]\n      interactive window, "
-     "reloads the case on save; keys 1-9 backend, D diff, Esc quit"},
+     "view CASE [--backend B] [--diff] [--frames N] [--screenshot OUT.png]\n      interactive "
+     "window, reloads the case on save; keys 1-9 backend, D diff, Esc quit"},
 };
 
 void print_usage(std::FILE* out) {
