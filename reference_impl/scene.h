@@ -38,7 +38,7 @@ struct Scene {
   std::string name;  // the case name (path under cases/ without .yaml); empty for ad-hoc scenes
   int width = 128;
   int height = 128;
-  Rgba clear_color{0, 0, 0, 1};
+  Rgba clear_color{0, 0, 0, 0};  // COLOR_CLEAR_VALUE, spec table 6.21 (glClearColor)
   double clear_depth = 1.0;
   // glDepthRange (spec 2.11.1); the viewport is always the whole framebuffer.
   double depth_range_near = 0.0;

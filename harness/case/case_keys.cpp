@@ -309,7 +309,7 @@ Spec build_case_spec() {
       opt("tags", list_of("labels besides the folder name", text(""))),
       opt("size", numbers("framebuffer width, height; default [128, 128]", 2, 2,
                           labelled(integer("", pixels), "size (width and height)"))),
-      opt("clear", rgba("glClearColor; default [0, 0, 0, 1]")),
+      opt("clear", rgba("glClearColor; default [0, 0, 0, 0]")),
       opt("clear_depth", number("glClearDepth; default 1", between(0, 1))),
       opt("depth_range",
           numbers("glDepthRange(near, far); default [0, 1]", 2, 2, number("", between(0, 1)))),

@@ -46,7 +46,7 @@ TEST_CASE("an omitted key takes GL's initial value (spec 6.2, tables 6.5-6.11)")
   const glc::Draw& d = c.scene.draws[0];
   CHECK(c.scene.width == 128);
   CHECK(c.scene.height == 128);
-  CHECK(c.scene.clear_color == glc::Rgba{0, 0, 0, 1});
+  CHECK(c.scene.clear_color == glc::Rgba{0, 0, 0, 0});  // spec table 6.21: COLOR_CLEAR_VALUE
   CHECK(d.primitive == glc::Primitive::triangles);
   CHECK(d.modelview == glm::dmat4{1.0});
   CHECK(d.projection == glm::dmat4{1.0});
