@@ -38,7 +38,7 @@ bool set(const char* name) {
 
 bool has_display() { return set("DISPLAY") || set("WAYLAND_DISPLAY"); }
 
-ViewWindow::ViewWindow(int width, int height, const std::string& title) {
+ViewWindow::ViewWindow(int width, int height, const std::string& title) : title_(title) {
   glfwSetErrorCallback(remember_error);
   if (!has_display()) throw NoDisplay("no display (set DISPLAY or run under xvfb-run)");
   if (!glfwInit()) throw NoDisplay("no display: GLFW cannot start: " + g_glfw_error);
@@ -76,7 +76,11 @@ ViewWindow::~ViewWindow() {
   glfwTerminate();
 }
 
-void ViewWindow::set_title(const std::string& title) { glfwSetWindowTitle(window_, title.c_str()); }
+void ViewWindow::set_title(const std::string& title) {
+  if (title == title_) return;
+  title_ = title;
+  glfwSetWindowTitle(window_, title.c_str());
+}
 
 void ViewWindow::draw(const Image& image) {
   int w = 0, h = 0;

@@ -28,7 +28,7 @@ class ViewWindow {
   ViewWindow& operator=(const ViewWindow&) = delete;
 
   GLFWwindow* handle() const { return window_; }
-  void set_title(const std::string& title);
+  void set_title(const std::string& title);  // a no-op when unchanged (each change is an event)
 
   // Draws `image` into the back buffer, its lower left corner at the window's, resizing the
   // window to the image first when they differ.
@@ -43,6 +43,7 @@ class ViewWindow {
   Gl* gl_ = nullptr;
   int width_ = 0;
   int height_ = 0;
+  std::string title_;
 };
 
 }  // namespace glc
