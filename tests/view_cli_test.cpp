@@ -18,7 +18,26 @@
 namespace glc::test {
 namespace {
 
-bool have_xvfb_run() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 0; }
+bool have(const char* program) {
+  return std::system(("command -v " + std::string(program) + " >/dev/null 2>&1").c_str()) == 0;
+}
+
+// Presses keys in the view's window with xdotool, each once the log shows the previous one's
+// effect (renders take a while), then Esc. Run under xvfb-run.
+std::string key_script(const fs::path& dir, const std::string& case_path) {
+  return "log=" + (dir / "view.log").string() + "\n" +
+         "wait_for() { for i in $(seq 200); do grep -q \"$1\" $log && return 0; sleep 0.1; done;"
+         " return 1; }\n'" + std::string(GLC_PROGRAM) + "' view " + case_path +
+         " --screenshot " + (dir / "keys.png").string() + " 2>$log &\n"
+         "pid=$!\n"
+         "win=$(xdotool search --sync --name 'glconform view' | head -1)\n"
+         "wait_for 'view: keys:' || exit 10\n"
+         "xdotool key --window $win 5; wait_for 'view: osmesa:' || exit 11\n"
+         "xdotool key --window $win d; wait_for 'osmesa against reference:' || exit 12\n"
+         "xdotool key --window $win 9; wait_for 'glsl-phong against reference-phong:' || exit 13\n"
+         "xdotool key --window $win Escape\n"
+         "wait $pid\n";
+}
 
 Image rendered(const std::string& case_path, const std::string& backend) {
   const fs::path out = fs::path(case_path).replace_extension(backend + ".png");
@@ -50,7 +69,7 @@ void rewrite(const fs::path& path, const std::string& text) {
 }
 
 TEST_CASE("view's screenshot under xvfb-run equals the backend's render") {
-  if (!have_xvfb_run()) {
+  if (!have("xvfb-run")) {
     WARN("xvfb-run is not installed: the window is not tested (Debian package xvfb)");
     return;
   }
@@ -72,6 +91,27 @@ TEST_CASE("view's screenshot under xvfb-run equals the backend's render") {
     CHECK(window.height == expected.height);
     CHECK(window.rgba8 == expected.rgba8);
   }
+}
+
+TEST_CASE("view's keys choose the backend and toggle the diff") {
+  if (!have("xvfb-run") || !have("xdotool")) {
+    WARN("xvfb-run or xdotool is not installed: the keys are not tested (Debian packages xvfb, "
+         "xdotool)");
+    return;
+  }
+  const fs::path dir = fresh_dir("view-keys");
+  write_text(dir / "sphere.yaml", sphere_case());
+  write_text(dir / "keys.sh", key_script(dir, (dir / "sphere.yaml").string()));
+  const int status = std::system(("xvfb-run -a sh " + (dir / "keys.sh").string() +
+                                  " >/dev/null 2>&1").c_str());
+  const std::string log = read_text(dir / "view.log");
+  INFO(log);
+  CHECK(WEXITSTATUS(status) == 0);
+  // The window showed the last key's state: the diff of glsl-phong, not its image.
+  const Image shot = read_png((dir / "keys.png").string());
+  CHECK(shot.rgba8 != rendered((dir / "sphere.yaml").string(), "glsl-phong").rgba8);
+  CHECK(log.find("view: reference:") < log.find("view: osmesa:"));
+  CHECK(log.find("view: osmesa:") < log.find("view: glsl-phong:"));
 }
 
 TEST_CASE("view without a display exits 3 and says how to get one") {
