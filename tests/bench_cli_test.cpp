@@ -39,10 +39,10 @@ std::vector<std::string> lines_of(const std::string& text) {
 TEST_CASE("bench writes one CSV row per case x backend and an SVG plot") {
   const fs::path dir = fresh_dir("bench-tiny");
   write_text(dir / "cases" / "tiny.yaml", sphere_case());
-  const CommandResult r = run_glconform("bench " + (dir / "cases" / "tiny.yaml").string() +
-                                        " --backends reference,osmesa --repeat 2 --out " +
-                                        (dir / "out").string() + " --cases-root " +
-                                        (dir / "cases").string());
+  const CommandResult r =
+      run_glconform("bench " + (dir / "cases" / "tiny.yaml").string() +
+                    " --backends reference,osmesa --repeat 2 --out " + (dir / "out").string() +
+                    " --cases-root " + (dir / "cases").string());
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   const std::vector<std::string> rows = lines_of(read_text(dir / "out" / "bench.csv"));
@@ -76,7 +76,8 @@ TEST_CASE("bench --size overrides the case's framebuffer size") {
   write_text(dir / "tiny.yaml", sphere_case());
   const CommandResult r = run_glconform("bench " + (dir / "tiny.yaml").string() +
                                         " --backends reference-float --repeat 1 --size 24x16 "
-                                        "--out " + (dir / "out").string());
+                                        "--out " +
+                                        (dir / "out").string());
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   const std::vector<std::string> rows = lines_of(read_text(dir / "out" / "bench.csv"));

@@ -27,8 +27,10 @@ bool have(const char* program) {
 std::string key_script(const fs::path& dir, const std::string& case_path) {
   return "log=" + (dir / "view.log").string() + "\n" +
          "wait_for() { for i in $(seq 200); do grep -q \"$1\" $log && return 0; sleep 0.1; done;"
-         " return 1; }\n'" + std::string(GLC_PROGRAM) + "' view " + case_path +
-         " --screenshot " + (dir / "keys.png").string() + " 2>$log &\n"
+         " return 1; }\n'" +
+         std::string(GLC_PROGRAM) + "' view " + case_path + " --screenshot " +
+         (dir / "keys.png").string() +
+         " 2>$log &\n"
          "pid=$!\n"
          "win=$(xdotool search --sync --name 'glconform view' | head -1)\n"
          "wait_for 'view: keys:' || exit 10\n"
@@ -78,10 +80,9 @@ TEST_CASE("view's screenshot under xvfb-run equals the backend's render") {
   const std::string c = (dir / "sphere.yaml").string();
   for (const char* backend : {"reference", "osmesa"}) {
     const fs::path shot = dir / (std::string(backend) + "-window.png");
-    const CommandResult r =
-        run_glconform("view " + c + " --backend " + backend + " --frames 3 --screenshot " +
-                          shot.string(),
-                      "xvfb-run -a");
+    const CommandResult r = run_glconform(
+        "view " + c + " --backend " + backend + " --frames 3 --screenshot " + shot.string(),
+        "xvfb-run -a");
     INFO(backend << "\n" << r.output);
     REQUIRE(r.exit_code == 0);
     CHECK(r.output.find("1 reference, 2 reference-phong") != std::string::npos);
@@ -95,15 +96,16 @@ TEST_CASE("view's screenshot under xvfb-run equals the backend's render") {
 
 TEST_CASE("view's keys choose the backend and toggle the diff") {
   if (!have("xvfb-run") || !have("xdotool")) {
-    WARN("xvfb-run or xdotool is not installed: the keys are not tested (Debian packages xvfb, "
-         "xdotool)");
+    WARN(
+        "xvfb-run or xdotool is not installed: the keys are not tested (Debian packages xvfb, "
+        "xdotool)");
     return;
   }
   const fs::path dir = fresh_dir("view-keys");
   write_text(dir / "sphere.yaml", sphere_case());
   write_text(dir / "keys.sh", key_script(dir, (dir / "sphere.yaml").string()));
-  const int status = std::system(("xvfb-run -a sh " + (dir / "keys.sh").string() +
-                                  " >/dev/null 2>&1").c_str());
+  const int status =
+      std::system(("xvfb-run -a sh " + (dir / "keys.sh").string() + " >/dev/null 2>&1").c_str());
   const std::string log = read_text(dir / "view.log");
   INFO(log);
   CHECK(WEXITSTATUS(status) == 0);

@@ -72,9 +72,8 @@ std::string self_program() {
 std::vector<std::string> child_arguments(const std::string& case_path, const std::string& backend,
                                          int repeat, const std::optional<FramebufferSize>& size,
                                          const std::string& dir) {
-  std::vector<std::string> args = {self_program(), "bench",  "--worker",
-                                   case_path,      "--backend", backend,
-                                   "--repeat",     std::to_string(repeat),
+  std::vector<std::string> args = {self_program(), "bench", "--worker", case_path,
+                                   "--backend",    backend, "--repeat", std::to_string(repeat),
                                    "--result",     dir};
   if (size) {
     args.push_back("--size");
@@ -180,8 +179,8 @@ TimedRender time_in_child(const std::string& case_path, const std::string& backe
   const double timeout = kSecondsPerRender * (repeat + 1);
   const std::optional<int> status = wait_with_deadline(pid, timeout);
   if (!status)
-    return failed(Kind::timeout, "no result after " + std::to_string(timeout) +
-                                     " s; the timing child was killed");
+    return failed(Kind::timeout,
+                  "no result after " + std::to_string(timeout) + " s; the timing child was killed");
   return collect(*status, dir.path(), repeat);
 }
 

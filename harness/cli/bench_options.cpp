@@ -29,8 +29,8 @@ std::vector<std::string> split_commas(const std::string& text) {
 void check_backend(const std::string& name) {
   const auto& names = known_backend_names();
   if (std::find(names.begin(), names.end(), name) == names.end())
-    throw std::invalid_argument("unknown backend '" + name + "' (known: " +
-                                known_backend_list() + ")");
+    throw std::invalid_argument("unknown backend '" + name + "' (known: " + known_backend_list() +
+                                ")");
 }
 
 int parse_positive(const std::string& option, const std::string& text) {

@@ -15,12 +15,12 @@ struct FramebufferSize {
 };
 
 struct BenchOptions {
-  std::vector<std::string> cases;     // files or folders; empty: the built-in set (bench_cases.h)
-  std::vector<std::string> backends;  // empty: every name of known_backend_names()
-  int repeat = 5;                     // timed renders per case x backend, after one warm-up
+  std::vector<std::string> cases;       // files or folders; empty: the built-in set (bench_cases.h)
+  std::vector<std::string> backends;    // empty: every name of known_backend_names()
+  int repeat = 5;                       // timed renders per case x backend, after one warm-up
   std::optional<FramebufferSize> size;  // overrides each case's `size`
   std::string out_dir = "bench";
-  std::string cases_root = "cases";   // case names are paths under it without .yaml
+  std::string cases_root = "cases";  // case names are paths under it without .yaml
 };
 
 // Throws std::invalid_argument naming the option and what was expected. Backend names are

@@ -18,7 +18,9 @@ std::string fixed(double value, int decimals) {
 }
 
 // PSNR is infinite for identical images (compare.h); "inf" is what spreadsheets read back.
-std::string psnr_text(double psnr) { return std::isinf(psnr) ? "inf" : fixed(psnr, 2); }
+std::string psnr_text(double psnr) {
+  return std::isinf(psnr) ? "inf" : fixed(psnr, 2);
+}
 
 // RFC 4180: a field holding a comma, quote or line break is quoted, quotes doubled.
 std::string csv_field(const std::string& text) {
@@ -81,19 +83,18 @@ Axes axes_for(const std::vector<Point>& points) {
 }
 
 void svg_axes(std::ostringstream& s, const Axes& a) {
-  s << "<rect x=\"" << a.left << "\" y=\"" << a.top << "\" width=\"" << a.width
-    << "\" height=\"" << a.height << "\" fill=\"none\" stroke=\"#444\"/>\n";
+  s << "<rect x=\"" << a.left << "\" y=\"" << a.top << "\" width=\"" << a.width << "\" height=\""
+    << a.height << "\" fill=\"none\" stroke=\"#444\"/>\n";
   for (double d = a.decade_min; d <= a.decade_max; ++d) {
     const double x = a.x(std::pow(10.0, d));
     s << "<line x1=\"" << x << "\" y1=\"" << a.top << "\" x2=\"" << x << "\" y2=\""
       << a.top + a.height << "\" stroke=\"#ddd\"/>\n<text x=\"" << x << "\" y=\""
-      << a.top + a.height + 16 << "\" text-anchor=\"middle\">" << std::pow(10.0, d)
-      << "</text>\n";
+      << a.top + a.height + 16 << "\" text-anchor=\"middle\">" << std::pow(10.0, d) << "</text>\n";
   }
   const int step = std::max(1, static_cast<int>(std::ceil(a.y_max / 8)));
   for (int lsb = 0; lsb <= a.y_max; lsb += step)
-    s << "<text x=\"" << a.left - 6 << "\" y=\"" << a.y(lsb) + 4 << "\" text-anchor=\"end\">"
-      << lsb << "</text>\n";
+    s << "<text x=\"" << a.left - 6 << "\" y=\"" << a.y(lsb) + 4 << "\" text-anchor=\"end\">" << lsb
+      << "</text>\n";
   s << "<text x=\"" << a.left + a.width / 2 << "\" y=\"" << a.top + a.height + 36
     << "\" text-anchor=\"middle\">median render time, ms (log scale)</text>\n"
     << "<text transform=\"translate(18," << a.top + a.height / 2
@@ -123,8 +124,8 @@ void svg_legend(std::ostringstream& s, const Axes& a, const std::vector<Point>& 
   double y = a.top + 10;
   for (const std::string& b : backends) {
     s << "<circle cx=\"" << a.left + a.width + 24 << "\" cy=\"" << y << "\" r=\"4\" fill=\""
-      << colour_of(b) << "\"/><text x=\"" << a.left + a.width + 34 << "\" y=\"" << y + 4
-      << "\">" << xml_escape(b) << "</text>\n";
+      << colour_of(b) << "\"/><text x=\"" << a.left + a.width + 34 << "\" y=\"" << y + 4 << "\">"
+      << xml_escape(b) << "</text>\n";
     y += 18;
   }
 }
@@ -158,7 +159,8 @@ std::string bench_svg(const std::vector<BenchCase>& cases) {
   std::ostringstream s;
   s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"960\" height=\"480\" "
        "font-family=\"sans-serif\" font-size=\"11\">\n"
-    << "<text x=\"" << a.left << "\" y=\"18\" font-size=\"13\">glconform bench: speed vs "
+    << "<text x=\"" << a.left
+    << "\" y=\"18\" font-size=\"13\">glconform bench: speed vs "
        "accuracy</text>\n";
   svg_axes(s, a);
   for (const Point& p : points) svg_marker(s, a, p);

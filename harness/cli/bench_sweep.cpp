@@ -85,8 +85,7 @@ RenderVariant accuracy_reference_for(const std::string& backend) {
   return {is_phong(backend) ? "reference-phong" : "reference", backend == "osmesa-softpipe"};
 }
 
-BenchCase bench_case(const LoadedCase& loaded, const BenchOptions& options,
-                     std::FILE* progress) {
+BenchCase bench_case(const LoadedCase& loaded, const BenchOptions& options, std::FILE* progress) {
   Scene scene = loaded.scene;
   apply_size(scene, options.size);
   BenchCase result{loaded.name, scene.width, scene.height, options.repeat, std::nullopt, {}};

@@ -15,8 +15,8 @@
 namespace glc {
 
 struct TimedRender {
-  std::vector<double> seconds;  // each timed render in order, the warm-up left out
-  std::optional<Image> image;   // the last render's
+  std::vector<double> seconds;           // each timed render in order, the warm-up left out
+  std::optional<Image> image;            // the last render's
   std::optional<RenderFailure> failure;  // the first failure; then nothing else is set
   std::string renderer;
 };

@@ -57,8 +57,8 @@ ViewOptions parse_view_options(const Args& args) {
   }
   if (o.case_path.empty()) throw std::invalid_argument("CASE is required");
   if (!make_backend(o.backend))
-    throw std::invalid_argument("unknown backend '" + o.backend + "' (known: " +
-                                known_backend_list() + ")");
+    throw std::invalid_argument("unknown backend '" + o.backend +
+                                "' (known: " + known_backend_list() + ")");
   return o;
 }
 

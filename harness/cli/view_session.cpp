@@ -114,8 +114,9 @@ void ViewSession::render_diff() {
           ->render(loaded_.scene);
   if (expected.failure || expected.image->width != image_.width ||
       expected.image->height != image_.height) {
-    std::fprintf(log_, "view: no diff: the reference and the shown image differ in size or "
-                       "the reference failed\n");
+    std::fprintf(log_,
+                 "view: no diff: the reference and the shown image differ in size or "
+                 "the reference failed\n");
     diff_image_ = image_;
     return;
   }
@@ -124,14 +125,14 @@ void ViewSession::render_diff() {
   std::fprintf(log_,
                "view: %s against %s: %s, max %d LSB, %ld pixels over 1 LSB (%ld excused on "
                "edges)\n",
-               backend_.c_str(), v.label().c_str(), verdict_name(c.verdict),
-               c.stats.max_difference, c.stats.over_threshold, c.stats.edge_excused);
+               backend_.c_str(), v.label().c_str(), verdict_name(c.verdict), c.stats.max_difference,
+               c.stats.over_threshold, c.stats.edge_excused);
   std::fflush(log_);
 }
 
 std::string ViewSession::title() const {
-  return "glconform view: " + loaded_.name + " - " + backend_ + (diff_ ? " [diff]" : "") +
-         " - " + status_;
+  return "glconform view: " + loaded_.name + " - " + backend_ + (diff_ ? " [diff]" : "") + " - " +
+         status_;
 }
 
 }  // namespace glc

@@ -14,8 +14,9 @@ namespace glc {
 // The few GL calls the window makes, taken from its own context through glfwGetProcAddress,
 // so that they can never reach libOSMesa's gl* symbols (gl_api.h explains the hazard).
 #define GLC_VIEW_GL_FUNCTIONS(X)                                                            \
-  X(glViewport) X(glClearColor) X(glClear) X(glDisable) X(glWindowPos2i) X(glPixelStorei) \
-  X(glDrawPixels) X(glReadBuffer) X(glReadPixels)
+  X(glViewport)                                                                             \
+  X(glClearColor) X(glClear) X(glDisable) X(glWindowPos2i) X(glPixelStorei) X(glDrawPixels) \
+      X(glReadBuffer) X(glReadPixels)
 
 struct ViewWindow::Gl {
 #define GLC_VIEW_GL_MEMBER(name) decltype(&::name) name = nullptr;
@@ -27,7 +28,9 @@ namespace {
 
 std::string g_glfw_error;  // GLFW reports errors through a callback without a user pointer
 
-void remember_error(int, const char* description) { g_glfw_error = description; }
+void remember_error(int, const char* description) {
+  g_glfw_error = description;
+}
 
 bool set(const char* name) {
   const char* value = std::getenv(name);
@@ -36,7 +39,9 @@ bool set(const char* name) {
 
 }  // namespace
 
-bool has_display() { return set("DISPLAY") || set("WAYLAND_DISPLAY"); }
+bool has_display() {
+  return set("DISPLAY") || set("WAYLAND_DISPLAY");
+}
 
 ViewWindow::ViewWindow(int width, int height, const std::string& title) : title_(title) {
   glfwSetErrorCallback(remember_error);
@@ -53,7 +58,7 @@ ViewWindow::ViewWindow(int width, int height, const std::string& title) : title_
   glfwMakeContextCurrent(window_);
   gl_ = new Gl;
   bool complete = true;
-#define GLC_VIEW_GL_LOAD(name)                                                     \
+#define GLC_VIEW_GL_LOAD(name)                                                  \
   gl_->name = reinterpret_cast<decltype(gl_->name)>(glfwGetProcAddress(#name)); \
   complete = complete && gl_->name != nullptr;
   GLC_VIEW_GL_FUNCTIONS(GLC_VIEW_GL_LOAD)
@@ -103,6 +108,8 @@ Image ViewWindow::read_back() const {
   return image;
 }
 
-void ViewWindow::present() { glfwSwapBuffers(window_); }
+void ViewWindow::present() {
+  glfwSwapBuffers(window_);
+}
 
 }  // namespace glc
