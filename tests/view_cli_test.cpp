@@ -2,6 +2,8 @@
 // equals the render, pixel for pixel, for the reference and for OSMesa through a child), without
 // a display it exits 3, bad input exits 2, and the session behind the window reloads an edited
 // case, keeps the last good image over a bad edit, and shows the diff heatmap on request.
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -21,6 +23,10 @@ namespace {
 bool have(const char* program) {
   return std::system(("command -v " + std::string(program) + " >/dev/null 2>&1").c_str()) == 0;
 }
+
+// xvfb-run -a looks for a free display from 99 upwards, and two tests starting at once under
+// ctest -j can pick the same one; starting each process's search elsewhere keeps them apart.
+std::string xvfb_run() { return "xvfb-run -a -n " + std::to_string(100 + ::getpid() % 800); }
 
 // Presses keys in the view's window with xdotool, each once the log shows the previous one's
 // effect (renders take a while), then Esc. Run under xvfb-run.
@@ -82,7 +88,7 @@ TEST_CASE("view's screenshot under xvfb-run equals the backend's render") {
     const fs::path shot = dir / (std::string(backend) + "-window.png");
     const CommandResult r = run_glconform(
         "view " + c + " --backend " + backend + " --frames 3 --screenshot " + shot.string(),
-        "xvfb-run -a");
+        xvfb_run());
     INFO(backend << "\n" << r.output);
     REQUIRE(r.exit_code == 0);
     CHECK(r.output.find("1 reference, 2 reference-phong") != std::string::npos);
@@ -105,7 +111,7 @@ TEST_CASE("view's keys choose the backend and toggle the diff") {
   write_text(dir / "sphere.yaml", sphere_case());
   write_text(dir / "keys.sh", key_script(dir, (dir / "sphere.yaml").string()));
   const int status =
-      std::system(("xvfb-run -a sh " + (dir / "keys.sh").string() + " >/dev/null 2>&1").c_str());
+      std::system((xvfb_run() + " sh " + (dir / "keys.sh").string() + " >/dev/null 2>&1").c_str());
   const std::string log = read_text(dir / "view.log");
   INFO(log);
   CHECK(WEXITSTATUS(status) == 0);
