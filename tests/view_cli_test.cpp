@@ -26,7 +26,9 @@ bool have(const char* program) {
 
 // xvfb-run -a looks for a free display from 99 upwards, and two tests starting at once under
 // ctest -j can pick the same one; starting each process's search elsewhere keeps them apart.
-std::string xvfb_run() { return "xvfb-run -a -n " + std::to_string(100 + ::getpid() % 800); }
+std::string xvfb_run() {
+  return "xvfb-run -a -n " + std::to_string(100 + ::getpid() % 800);
+}
 
 // Presses keys in the view's window with xdotool, each once the log shows the previous one's
 // effect (renders take a while), then Esc. Run under xvfb-run.

@@ -25,7 +25,7 @@ constexpr Command kCommands[] = {
      "grade SUBMISSIONS --rubric R --out DIR [-j N]\n      one report per student, a class CSV"},
     {"bench", cmd_bench,
      "bench [CASES...] [--backends A,B] [--repeat N] [--size WxH] [--out DIR]\n      speed vs "
-     "accuracy sweep: DIR/bench.csv, DIR/bench.svg and a table of time ratios to the reference"},
+     "accuracy sweep: DIR/bench.csv, DIR/bench.svg, a table of time ratios to the reference"},
     {"view", cmd_view,
      "view CASE [--backend B] [--diff] [--frames N] [--screenshot OUT.png]\n      interactive "
      "window, reloads the case on save; keys 1-9 backend, D diff, Esc quit"},
