@@ -61,7 +61,8 @@ struct Axes {
   double x(double ms) const {
     return left + (std::log10(ms) - decade_min) / (decade_max - decade_min) * width;
   }
-  double y(double lsb) const { return top + height - lsb / y_max * height; }
+  // 5% of the height stays free below 0 LSB, so markers at 0 are not drawn on the frame.
+  double y(double lsb) const { return top + height * (0.95 - 0.9 * lsb / y_max); }
 };
 
 Axes axes_for(const std::vector<Point>& points) {
@@ -85,12 +86,17 @@ Axes axes_for(const std::vector<Point>& points) {
 void svg_axes(std::ostringstream& s, const Axes& a) {
   s << "<rect x=\"" << a.left << "\" y=\"" << a.top << "\" width=\"" << a.width << "\" height=\""
     << a.height << "\" fill=\"none\" stroke=\"#444\"/>\n";
-  for (double d = a.decade_min; d <= a.decade_max; ++d) {
-    const double x = a.x(std::pow(10.0, d));
-    s << "<line x1=\"" << x << "\" y1=\"" << a.top << "\" x2=\"" << x << "\" y2=\""
-      << a.top + a.height << "\" stroke=\"#ddd\"/>\n<text x=\"" << x << "\" y=\""
-      << a.top + a.height + 16 << "\" text-anchor=\"middle\">" << std::pow(10.0, d) << "</text>\n";
-  }
+  // Grid lines at 1, 2 and 5 times each power of ten, as on log paper.
+  for (double d = a.decade_min; d <= a.decade_max; ++d)
+    for (const double m : {1.0, 2.0, 5.0}) {
+      const double ms = m * std::pow(10.0, d);
+      if (std::log10(ms) > a.decade_max + 1e-9) break;
+      const double x = a.x(ms);
+      s << "<line x1=\"" << x << "\" y1=\"" << a.top << "\" x2=\"" << x << "\" y2=\""
+        << a.top + a.height << "\" stroke=\"" << (m == 1 ? "#ccc" : "#eee") << "\"/>\n<text x=\""
+        << x << "\" y=\"" << a.top + a.height + 16 << "\" text-anchor=\"middle\">" << ms
+        << "</text>\n";
+    }
   const int step = std::max(1, static_cast<int>(std::ceil(a.y_max / 8)));
   for (int lsb = 0; lsb <= a.y_max; lsb += step)
     s << "<text x=\"" << a.left - 6 << "\" y=\"" << a.y(lsb) + 4 << "\" text-anchor=\"end\">" << lsb
