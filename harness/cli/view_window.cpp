@@ -48,6 +48,9 @@ ViewWindow::ViewWindow(int width, int height, const std::string& title) : title_
   if (!has_display()) throw NoDisplay("no display (set DISPLAY or run under xvfb-run)");
   if (!glfwInit()) throw NoDisplay("no display: GLFW cannot start: " + g_glfw_error);
   glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);
+  // Alpha too, so that the screenshot keeps the image's alpha (a case's clear colour defaults
+  // to GL's (0, 0, 0, 0)) instead of reading back 1 from a buffer without it.
+  glfwWindowHint(GLFW_ALPHA_BITS, 8);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 2);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 1);
   window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
