@@ -5,14 +5,14 @@ set -euo pipefail
 GLC_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 GLC_BUILD="$GLC_ROOT/build"
 
-# Build tools and libraries, plus the run-time pieces that are not pulled in by the -dev
-# packages: libgl1-mesa-dri (llvmpipe/softpipe for EGL), openimageio-tools (idiff, used to
-# cross-check the comparer), xvfb + xauth (GLFW needs an X display), chromium (the HTML report
-# is checked in a headless browser).
+# Build tools and libraries, plus the run-time pieces the -dev packages do not pull in:
+# libgl1-mesa-dri (llvmpipe/softpipe for EGL), xvfb + xauth + xdotool (GLFW needs an X display;
+# the view test presses keys), chromium (the HTML report is checked in a headless browser),
+# clang-format (the format check).
 GLC_PACKAGES=(cmake ninja-build g++ pkg-config
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libglfw3-dev
-  libopenimageio-dev openimageio-tools libglm-dev catch2 libyaml-cpp-dev
-  xvfb xauth chromium)
+  libopenimageio-dev libglm-dev catch2 libyaml-cpp-dev
+  xvfb xauth xdotool chromium clang-format)
 
 glc_missing_packages() {
   local missing=() p
