@@ -1,22 +1,12 @@
 #include "harness/cli/bench_child.h"
 
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/resource.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
-#include <cerrno>
-#include <chrono>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-#include <thread>
 
+#include "harness/backends/child_process.h"
 #include "harness/backends/isolated_render.h"
 #include "harness/backends/render_info.h"
 #include "harness/case/load_case.h"
@@ -30,32 +20,6 @@ using Kind = RenderFailure::Kind;
 
 constexpr double kSecondsPerRender = 30;  // the suite's per-render timeout (isolated_render.h)
 constexpr long kAddressSpaceMib = 4096;   // and its child's RLIMIT_AS
-
-class TempDir {
- public:
-  TempDir() {
-    const char* tmp = std::getenv("TMPDIR");
-    std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/glconform-bench-XXXXXX";
-    if (mkdtemp(pattern.data()) != nullptr) path_ = pattern;
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    if (!path_.empty()) fs::remove_all(path_, ignored);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 TimedRender failed(Kind kind, std::string message) {
   TimedRender t;
@@ -82,48 +46,6 @@ std::vector<std::string> child_arguments(const std::string& case_path, const std
   return args;
 }
 
-std::vector<char*> c_strings(std::vector<std::string>& strings) {
-  std::vector<char*> out;
-  for (std::string& s : strings) out.push_back(s.data());
-  out.push_back(nullptr);
-  return out;
-}
-
-// The child's pid, or -1 with `error` set. Its stdout and stderr go to files in `dir`.
-pid_t spawn_child(std::vector<std::string> args, std::vector<std::string> env,
-                  const std::string& dir, std::string& error) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  const std::string out = dir + "/stdout", err = dir + "/stderr";
-  posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-  posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-  std::vector<char*> argv = c_strings(args), envp = c_strings(env);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), envp.data());
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc == 0) return pid;
-  error = "cannot start " + args[0] + ": " + std::strerror(rc);
-  return -1;
-}
-
-// The wait status, or nullopt once the child was killed for running past the deadline.
-std::optional<int> wait_with_deadline(pid_t pid, double timeout_seconds) {
-  const auto deadline =
-      std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_seconds);
-  int status = 0;
-  for (;;) {
-    const pid_t done = waitpid(pid, &status, WNOHANG);
-    if (done == pid || (done < 0 && errno != EINTR)) return status;
-    if (std::chrono::steady_clock::now() >= deadline) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  kill(pid, SIGKILL);
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  return std::nullopt;
-}
-
 std::vector<double> read_times(const std::string& path) {
   std::ifstream in(path);
   std::vector<double> seconds;
@@ -131,11 +53,9 @@ std::vector<double> read_times(const std::string& path) {
   return seconds;
 }
 
-TimedRender collect(int status, const std::string& dir, int repeat) {
-  const std::string child_stderr = read_text(dir + "/stderr");
-  if (WIFSIGNALED(status))
-    return failed(Kind::crash, "killed by signal " + std::to_string(WTERMSIG(status)) + " (" +
-                                   strsignal(WTERMSIG(status)) + ")\n" + child_stderr);
+TimedRender collect(int status, const std::string& dir, int repeat,
+                    const std::string& child_stderr) {
+  if (WIFSIGNALED(status)) return failed(Kind::crash, signal_text(status) + "\n" + child_stderr);
   const std::optional<RenderResult> info = read_render_info(dir + "/info.txt");
   if (!info) return failed(Kind::other, "the timing child left no result\n" + child_stderr);
   if (info->failure) return failed(info->failure->kind, info->failure->message);
@@ -153,12 +73,6 @@ TimedRender collect(int status, const std::string& dir, int repeat) {
   return t;
 }
 
-void limit_address_space(long mib) {
-  const rlim_t bytes = static_cast<rlim_t>(mib) * 1024 * 1024;
-  const rlimit limit{bytes, bytes};
-  setrlimit(RLIMIT_AS, &limit);
-}
-
 void write_times(const std::string& path, const std::vector<double>& seconds) {
   std::ofstream out(path);
   out.precision(9);
@@ -170,18 +84,17 @@ void write_times(const std::string& path, const std::vector<double>& seconds) {
 
 TimedRender time_in_child(const std::string& case_path, const std::string& backend, int repeat,
                           const std::optional<FramebufferSize>& size) {
-  const TempDir dir;
+  const TempDir dir("glconform-bench");
   if (dir.path().empty()) return failed(Kind::other, "cannot make a temporary directory");
-  std::string error;
-  const pid_t pid = spawn_child(child_arguments(case_path, backend, repeat, size, dir.path()),
-                                child_environment(backend, std::nullopt), dir.path(), error);
-  if (pid < 0) return failed(Kind::other, error);
   const double timeout = kSecondsPerRender * (repeat + 1);
-  const std::optional<int> status = wait_with_deadline(pid, timeout);
-  if (!status)
+  const ChildOutcome child =
+      run_child(child_arguments(case_path, backend, repeat, size, dir.path()),
+                child_environment(backend, std::nullopt), dir.path(), timeout);
+  if (!child.start_error.empty()) return failed(Kind::other, child.start_error);
+  if (!child.wait_status)
     return failed(Kind::timeout,
                   "no result after " + std::to_string(timeout) + " s; the timing child was killed");
-  return collect(*status, dir.path(), repeat);
+  return collect(*child.wait_status, dir.path(), repeat, child.stderr_text);
 }
 
 int bench_worker(const Args& args) {
@@ -201,7 +114,7 @@ int bench_worker(const Args& args) {
   }
   apply_size(loaded.scene, w.size);
   try {
-    limit_address_space(kAddressSpaceMib);
+    limit_own_address_space(kAddressSpaceMib);
     const TimedRender t = time_renders(*backend, loaded.scene, w.repeat);
     RenderResult info;
     info.failure = t.failure;

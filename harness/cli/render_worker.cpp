@@ -1,9 +1,8 @@
 #include "harness/cli/render_worker.h"
 
-#include <sys/resource.h>
-
 #include <cstdio>
 
+#include "harness/backends/child_process.h"
 #include "harness/backends/render_info.h"
 #include "harness/case/load_case.h"
 
@@ -11,13 +10,6 @@ namespace glc {
 namespace {
 
 constexpr int kOk = 0, kFailed = 1, kBadInput = 2, kNotSupported = 3;
-
-// The child limits its own address space before Mesa is loaded.
-void limit_address_space(long mib) {
-  const rlim_t bytes = static_cast<rlim_t>(mib) * 1024 * 1024;
-  const rlimit limit{bytes, bytes};
-  setrlimit(RLIMIT_AS, &limit);
-}
 
 }  // namespace
 
@@ -36,7 +28,7 @@ int render_worker(const RenderArgs& args, ImageWriter write_image) {
     return kBadInput;
   }
   try {
-    limit_address_space(args.isolation.address_space_mib);
+    limit_own_address_space(args.isolation.address_space_mib);  // before Mesa is loaded
     const RenderResult result = backend->render(loaded.scene);
     if (!args.info_path.empty()) write_render_info(args.info_path, result);
     if (result.failure) {
