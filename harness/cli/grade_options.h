@@ -1,0 +1,16 @@
+// The command line of `glconform grade` (DESIGN.md "Command line").
+#pragma once
+
+#include "harness/cli/cli.h"
+#include "harness/cli/grade_class.h"
+
+namespace glc {
+
+inline constexpr const char* kGradeUsage =
+    "usage: glconform grade SUBMISSIONS --rubric RUBRIC.yaml --out DIR [-j N] [--timeout S] "
+    "[--cases-root DIR]";
+
+// Throws std::invalid_argument naming the option and what was expected.
+GradeOptions parse_grade_options(const Args& args);
+
+}  // namespace glc
