@@ -64,8 +64,12 @@ std::map<std::string, std::map<std::string, std::string>> csv_by_student(const f
 
 TEST_CASE("grade: the sample class gets its marks, one report per student and a class CSV") {
   const fs::path out = fresh_dir("grade_class");
+  // The endless student's renders each hold a core until killed: one llvmpipe thread apiece
+  // (pixels do not depend on the thread count) and a limit well above a normal render's 0.3 s
+  // keep the other students' renders clear of it on a busy machine.
   const CommandResult r = run_glconform(
-      grade_args(kSource + "/examples/grading/submissions", kRubric, out, "-j 4 --timeout 3"));
+      grade_args(kSource + "/examples/grading/submissions", kRubric, out, "-j 4 --timeout 5"),
+      "LP_NUM_THREADS=1");
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.output, Catch::Contains("4 students, mean 3.5 of 10 points (35.0%); compile "
@@ -107,7 +111,7 @@ TEST_CASE("grade: the sample class gets its marks, one report per student and a 
   const auto& dave = rows.at("dave_endless");
   CHECK(dave.at("points") == "0");
   CHECK(dave.at("status") == "timeout");
-  CHECK_THAT(dave.at("note"), Catch::Contains("no result after 3 s"));
+  CHECK_THAT(dave.at("note"), Catch::Contains("no result after 5 s"));
 
   for (const std::string& student : order) {
     CHECK(fs::exists(out / student / "report.html"));
