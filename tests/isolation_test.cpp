@@ -1,6 +1,7 @@
 // Renders in child processes through the real glconform binary: every Mesa backend on a small
 // lit sphere case, and a crashing and an endless render that must become `crash` and `timeout`
 // results without disturbing the renders around them (isolated_render.h).
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -155,6 +156,31 @@ TEST_CASE("a crashing and an endless render become crash and timeout and leave t
   const RenderResult after = render_isolated(sphere, "osmesa", options());
   REQUIRE(after.image.has_value());
   CHECK(after.image->rgba8 == before.image->rgba8);
+}
+
+TEST_CASE("a render worker on an endless shader dies with its parent") {
+  const Scratch scratch;
+  const std::string sphere = scratch.write("sphere.yaml", kLitSphere);
+  const std::string vert = scratch.write("plain.vert", kPlainVertex);
+  const std::string endless = scratch.write("endless.frag", kEndlessFragment);
+  const std::string pid_file = (scratch.dir / "worker.pid").string();
+  // A parent shell starts the worker in the background, records its pid and then is killed
+  // (SIGKILL): nothing of its own can clean up, so only the kernel's parent-death signal can.
+  const std::string command = "sh -c '" + std::string(GLC_PROGRAM) + " render " + sphere +
+                              " --backend glsl:" + vert + "," + endless + " --worker -o " +
+                              (scratch.dir / "x.rgba").string() + " & echo $! > " + pid_file +
+                              "; sleep 1; kill -KILL $$'";
+  REQUIRE(std::system(command.c_str()) != -1);
+  long worker = 0;
+  std::ifstream(pid_file) >> worker;
+  REQUIRE(worker > 0);
+  bool gone = false;
+  for (int i = 0; i < 50 && !gone; ++i) {
+    gone = kill(static_cast<pid_t>(worker), 0) != 0;  // reaped by init once killed
+    if (!gone) usleep(100 * 1000);
+  }
+  if (!gone) kill(static_cast<pid_t>(worker), SIGKILL);  // leave no runaway behind either way
+  CHECK(gone);
 }
 
 TEST_CASE("the child's own failures come back as results with their messages") {

@@ -1,6 +1,7 @@
 #include "harness/backends/child_process.h"
 
 #include <fcntl.h>
+#include <sys/prctl.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/resource.h>
@@ -101,6 +102,12 @@ void limit_own_address_space(long mib) {
   const rlim_t bytes = static_cast<rlim_t>(mib) * 1024 * 1024;
   const rlimit limit{bytes, bytes};
   setrlimit(RLIMIT_AS, &limit);
+}
+
+bool die_with_parent() {
+  const pid_t parent = getppid();
+  prctl(PR_SET_PDEATHSIG, SIGKILL);
+  return getppid() == parent;  // the parent may have died before prctl took effect
 }
 
 }  // namespace glc

@@ -41,4 +41,9 @@ std::string read_text_file(const std::string& path);
 // Limits this process's address space (RLIMIT_AS), as a child does before loading Mesa.
 void limit_own_address_space(long mib);
 
+// Asks the kernel to kill this process when its parent dies, so a child left on an endless
+// shader does not outlive a parent that crashed or was killed. Returns false when the parent
+// is already gone.
+bool die_with_parent();
+
 }  // namespace glc

@@ -98,6 +98,7 @@ TimedRender time_in_child(const std::string& case_path, const std::string& backe
 }
 
 int bench_worker(const Args& args) {
+  if (!die_with_parent()) return 1;
   BenchWorkerArgs w;
   LoadedCase loaded;
   try {

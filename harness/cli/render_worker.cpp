@@ -14,6 +14,7 @@ constexpr int kOk = 0, kFailed = 1, kBadInput = 2, kNotSupported = 3;
 }  // namespace
 
 int render_worker(const RenderArgs& args, ImageWriter write_image) {
+  if (!die_with_parent()) return kFailed;
   std::unique_ptr<Backend> backend = backend_for(args);
   if (!backend) {
     std::fprintf(stderr, "unknown backend '%s' (known: %s)\n", args.backend.c_str(),
