@@ -23,9 +23,12 @@ bool is_front_facing(double signed_area, FrontFace front_face) {
 bool is_culled(bool front_facing, const Enables& enable, Face cull_face) {
   if (!enable.cull_face) return false;
   switch (cull_face) {
-    case Face::front: return front_facing;
-    case Face::back: return !front_facing;
-    case Face::front_and_back: return true;
+    case Face::front:
+      return front_facing;
+    case Face::back:
+      return !front_facing;
+    case Face::front_and_back:
+      return true;
   }
   return false;
 }

@@ -6,7 +6,9 @@
 
 namespace glc {
 
-int Features::light_count() const { return std::popcount(enabled_lights); }
+int Features::light_count() const {
+  return std::popcount(enabled_lights);
+}
 
 Features& Features::operator|=(const Features& o) {
   lighting |= o.lighting;

@@ -11,10 +11,10 @@ namespace glc {
 
 struct Features {
   bool lighting = false;
-  std::uint8_t enabled_lights = 0;      // bit i set: GL_LIGHTi enabled (and lighting on)
-  std::uint8_t positional_lights = 0;   // enabled lights with w != 0
-  std::uint8_t spot_lights = 0;         // enabled lights with spot_cutoff != 180 (any w)
-  std::uint8_t attenuated_lights = 0;   // enabled positional lights with attenuation != (1,0,0)
+  std::uint8_t enabled_lights = 0;     // bit i set: GL_LIGHTi enabled (and lighting on)
+  std::uint8_t positional_lights = 0;  // enabled lights with w != 0
+  std::uint8_t spot_lights = 0;        // enabled lights with spot_cutoff != 180 (any w)
+  std::uint8_t attenuated_lights = 0;  // enabled positional lights with attenuation != (1,0,0)
   bool local_viewer = false;
   bool two_side = false;
   bool separate_specular = false;

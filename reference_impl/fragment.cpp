@@ -20,8 +20,7 @@ std::array<Real, 3> barycentric(const std::array<const WindowVertex<Real>*, 3>& 
 template <typename Real>
 std::array<Real, 3> perspective_weights(const std::array<const WindowVertex<Real>*, 3>& v,
                                         const std::array<Real, 3>& abc) {
-  const std::array<Real, 3> q = {abc[0] * v[0]->inv_w, abc[1] * v[1]->inv_w,
-                                 abc[2] * v[2]->inv_w};
+  const std::array<Real, 3> q = {abc[0] * v[0]->inv_w, abc[1] * v[1]->inv_w, abc[2] * v[2]->inv_w};
   const Real sum = q[0] + q[1] + q[2];
   return {q[0] / sum, q[1] / sum, q[2] / sum};
 }

@@ -42,9 +42,9 @@ TEST_CASE("8-bit conversion rounds c * 255 to nearest, ties to even", "[fragment
   CHECK(to_unorm8(1.0) == 255);
   CHECK(to_unorm8(1.5) == 255);
   CHECK(to_unorm8(-0.5) == 0);
-  CHECK(to_unorm8(0.5) == 128);              // 127.5: tie, to even
-  CHECK(to_unorm8(1.5 / 255) == 2);          // 1.5 -> 2
-  CHECK(to_unorm8(2.5 / 255) == 2);          // 2.5 -> 2
+  CHECK(to_unorm8(0.5) == 128);      // 127.5: tie, to even
+  CHECK(to_unorm8(1.5 / 255) == 2);  // 1.5 -> 2
+  CHECK(to_unorm8(2.5 / 255) == 2);  // 2.5 -> 2
   CHECK(to_unorm8(0.2) == 51);
   CHECK(to_unorm8(0.5f) == 128);
   CHECK(to_unorm8(100.49 / 255) == 100);

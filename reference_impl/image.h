@@ -13,8 +13,8 @@ struct Image {
   int height = 0;
   std::vector<std::uint8_t> rgba8;  // 4 bytes per pixel
   // Optional extras; empty when a backend cannot provide them (Mesa gives only rgba8).
-  std::vector<float> rgba_float;         // colour before 8-bit conversion, clamped to [0,1]
-  std::vector<std::uint8_t> edge_mask;   // 1: within one pixel of a primitive edge
+  std::vector<float> rgba_float;             // colour before 8-bit conversion, clamped to [0,1]
+  std::vector<std::uint8_t> edge_mask;       // 1: within one pixel of a primitive edge
   std::vector<std::uint8_t> undefined_mask;  // 1: the spec leaves this pixel's value undefined
 
   Image() = default;

@@ -40,10 +40,10 @@ struct LightSource {
   RVec3<Real> VP_directional{Real(0), Real(0), Real(1)};
   bool attenuated = false;  // (k0, k1, k2) != (1, 0, 0) and positional
   Real k0 = Real(1), k1 = Real(0), k2 = Real(0);
-  bool spot = false;  // spot_cutoff != 180
+  bool spot = false;                              // spot_cutoff != 180
   RVec3<Real> s_dli{Real(0), Real(0), Real(-1)};  // unit spot direction, eye coordinates
-  Real s_rli = Real(0);                          // spot exponent
-  Real cos_c_rli = Real(-1);                     // cos(spot cutoff)
+  Real s_rli = Real(0);                           // spot exponent
+  Real cos_c_rli = Real(-1);                      // cos(spot cutoff)
   bool spot_direction_zero = false;
   // For a directional light att_i * spot_i is the same at every vertex; computed once.
   Real directional_att_spot = Real(1);

@@ -34,11 +34,21 @@ const MaterialTerms<Real>& material_at_vertex(const LightingSetup<Real>& s,
   if (!s.color_material || (tracked != Face::front_and_back && tracked != face)) return m;
   scratch = m;
   switch (s.color_material_state.mode) {
-    case ColorMaterialMode::emission: scratch.e_cm = color; break;
-    case ColorMaterialMode::ambient: scratch.a_cm = color; break;
-    case ColorMaterialMode::diffuse: scratch.d_cm = color; break;
-    case ColorMaterialMode::specular: scratch.s_cm = color; break;
-    case ColorMaterialMode::ambient_and_diffuse: scratch.a_cm = scratch.d_cm = color; break;
+    case ColorMaterialMode::emission:
+      scratch.e_cm = color;
+      break;
+    case ColorMaterialMode::ambient:
+      scratch.a_cm = color;
+      break;
+    case ColorMaterialMode::diffuse:
+      scratch.d_cm = color;
+      break;
+    case ColorMaterialMode::specular:
+      scratch.s_cm = color;
+      break;
+    case ColorMaterialMode::ambient_and_diffuse:
+      scratch.a_cm = scratch.d_cm = color;
+      break;
   }
   return scratch;
 }
@@ -217,7 +227,7 @@ template <typename Real, std::size_t kKey>
 LitColors<Real> lit_for_key(const LightingSetup<Real>& s, const RVec4<Real>& V,
                             const RVec3<Real>& n, const RVec4<Real>& color) {
   return lit<Real, (kKey & 1) != 0, (kKey & 2) != 0, (kKey & 4) != 0, (kKey & 8) != 0>(s, V, n,
-                                                                                     color);
+                                                                                       color);
 }
 
 template <typename Real, std::size_t... kKeys>

@@ -53,8 +53,8 @@ struct RandomScene {
       l.diffuse = colour() * 0.5;
       l.specular = colour() * 0.5;
       const bool positional = unit(rng) < 0.6;
-      l.position = positional ? glm::dvec4(u(-4, 4), u(-4, 4), u(-2, 4), 1)
-                              : glm::dvec4(direction(), 0);
+      l.position =
+          positional ? glm::dvec4(u(-4, 4), u(-4, 4), u(-2, 4), 1) : glm::dvec4(direction(), 0);
       l.spot_direction = direction();
       l.spot_cutoff = unit(rng) < 0.5 ? 180 : u(10, 90);
       l.spot_exponent = u(0, 128);
@@ -72,18 +72,19 @@ bool ordinary(const Draw& d, glm::dvec3 V, glm::dvec3 n) {
   for (const Light& l : d.state.lights) {
     if (!l.enabled) continue;
     const glm::dvec4 P = l.eye_position();
-    const glm::dvec3 VP = P.w != 0 ? glm::normalize(glm::dvec3(P) / P.w - V)
-                                   : glm::normalize(glm::dvec3(P));
+    const glm::dvec3 VP =
+        P.w != 0 ? glm::normalize(glm::dvec3(P) / P.w - V) : glm::normalize(glm::dvec3(P));
     if (std::abs(glm::dot(n, VP)) < kMargin) return false;
-    if (l.spot_cutoff != 180 &&
-        std::abs(glm::dot(-VP, glm::normalize(l.eye_spot_direction())) -
-                 cos_degrees(l.spot_cutoff)) < kMargin)
+    if (l.spot_cutoff != 180 && std::abs(glm::dot(-VP, glm::normalize(l.eye_spot_direction())) -
+                                         cos_degrees(l.spot_cutoff)) < kMargin)
       return false;
   }
   return true;
 }
 
-int to_8bit(double c) { return static_cast<int>(std::lround(c * 255.0)); }
+int to_8bit(double c) {
+  return static_cast<int>(std::lround(c * 255.0));
+}
 
 TEST_CASE("float lighting agrees with double within the stated bound", "[lighting][precision]") {
   // Bound: |float - double| <= 1e-5 per channel of the clamped colours, 1/400 of an 8-bit
@@ -186,8 +187,8 @@ TEST_CASE("NaN never reaches a colour", "[lighting][undefined]") {
   for (const auto& lit : {test::light_vertex(d, {0, 0, 0}, {nan, 0, 1}),
                           test::light_vertex(d, {nan, 0, 0}, {0, 0, 1})}) {
     CHECK(lit.undefined);
-    for (const glm::dvec4& c : {lit.front_primary, lit.front_secondary, lit.back_primary,
-                                lit.back_secondary})
+    for (const glm::dvec4& c :
+         {lit.front_primary, lit.front_secondary, lit.back_primary, lit.back_secondary})
       for (int i = 0; i < 4; ++i) CHECK_FALSE(std::isnan(c[i]));
   }
 }

@@ -88,10 +88,10 @@ LitColors<Real> light(const DrawSetup<Real>& setup, const RVec4<Real>& eye_posit
   return setup.lighting.evaluate(setup.lighting, eye_position, eye_normal, color);
 }
 
-#define GLC_INSTANTIATE_SHADING_INTERFACE(Real)                                                \
-  template DrawSetup<Real> make_draw_setup<Real>(const Draw&);                                 \
-  template EyeVertex<Real> transform_vertex<Real>(const DrawSetup<Real>&, const Vertex&);      \
-  template LitColors<Real> light<Real>(const DrawSetup<Real>&, const RVec4<Real>&,             \
+#define GLC_INSTANTIATE_SHADING_INTERFACE(Real)                                           \
+  template DrawSetup<Real> make_draw_setup<Real>(const Draw&);                            \
+  template EyeVertex<Real> transform_vertex<Real>(const DrawSetup<Real>&, const Vertex&); \
+  template LitColors<Real> light<Real>(const DrawSetup<Real>&, const RVec4<Real>&,        \
                                        const RVec3<Real>&, const RVec4<Real>&);
 
 GLC_INSTANTIATE_SHADING_INTERFACE(float)

@@ -35,8 +35,7 @@ TEST_CASE("spot: inside and outside the cone", "[lighting][spot]") {
   GLC_CHECK_VALUE(spot_at(spot_draw(30, 0), {5, 0, 0}), 0.0, 0.0, "2.14.1 outside: spot = 0");
   GLC_CHECK_VALUE(spot_at(spot_draw(60, 0), {5, 0, 0}), 1.0, kExact,
                   "2.14.1 inside, exponent 0: spot = 1");
-  GLC_CHECK_VALUE(spot_at(spot_draw(60, 2), {5, 0, 0}), 0.5, kExact,
-                  "2.14.1 (1/sqrt 2)^2 = 0.5");
+  GLC_CHECK_VALUE(spot_at(spot_draw(60, 2), {5, 0, 0}), 0.5, kExact, "2.14.1 (1/sqrt 2)^2 = 0.5");
   GLC_CHECK_VALUE(spot_at(spot_draw(60, 128), {5, 0, 0}), std::ldexp(1.0, -64), 1e-30,
                   "2.14.1 (1/sqrt 2)^128 = 2^-64");
 }
@@ -110,8 +109,7 @@ TEST_CASE("spot: a directional light can be a spotlight", "[lighting][spot]") {
     l.spot_cutoff = cutoff;
     const double expected = cutoff == 60 ? 0.5 : 0.0;  // (1/sqrt 2)^2 inside, 0 outside
     GLC_CHECK_COLOR(test::light_vertex(d, {0, 0, 0}, {0, 0, 1}).front_primary,
-                    Rgba(expected, expected, expected, 1), kExact,
-                    "2.14.1 spot_i for w = 0");
+                    Rgba(expected, expected, expected, 1), kExact, "2.14.1 spot_i for w = 0");
   }
   CHECK(d.features().spot_lights == 1);
   CHECK(d.features().positional_lights == 0);
@@ -122,8 +120,7 @@ TEST_CASE("spot and attenuation multiply", "[lighting][spot]") {
   Draw d = spot_draw(60, 2);
   d.state.lights[0].linear_attenuation = 1;
   d.state.lights[0].constant_attenuation = 0;
-  GLC_CHECK_VALUE(spot_at(d, {5, 0, 0}), 0.5 / (5 * std::sqrt(2.0)), kExact,
-                  "2.14.1 att_i spot_i");
+  GLC_CHECK_VALUE(spot_at(d, {5, 0, 0}), 0.5 / (5 * std::sqrt(2.0)), kExact, "2.14.1 att_i spot_i");
 }
 
 }  // namespace

@@ -15,7 +15,9 @@ using test::kExact;
 using test::light_vertex;
 
 const double kPi = 3.14159265358979323846;
-double deg(double degrees) { return degrees * kPi / 180.0; }
+double deg(double degrees) {
+  return degrees * kPi / 180.0;
+}
 
 TEST_CASE("emission alone", "[lighting]") {
   Draw d = dark_draw();
@@ -43,9 +45,7 @@ TEST_CASE("Lambert at 0, 60, 90 and 120 degrees", "[lighting]") {
   d.state.lights[0].diffuse = {1, 1, 1, 1};
   d.state.front_material.diffuse = {0.8, 0.8, 0.8, 1};
   // VP = (0, 0, 1); n at angle t from it: n (.) VP = max(cos t, 0) and c = 0.8 max(cos t, 0).
-  const struct {
-    double angle, expected;
-  } cases[] = {{0, 0.8}, {60, 0.4}, {90, 0.0}, {120, 0.0}};
+  const struct { double angle, expected; } cases[] = {{0, 0.8}, {60, 0.4}, {90, 0.0}, {120, 0.0}};
   for (const auto& c : cases) {
     INFO("angle " << c.angle);
     const glm::dvec3 n(0, std::sin(deg(c.angle)), std::cos(deg(c.angle)));
@@ -182,8 +182,8 @@ TEST_CASE("local viewer against infinite viewer", "[lighting]") {
   // Local viewer: VP_e = -V/5 = (0, -0.8, 0.6), h = (0, -0.8, 1.6), n (.) h = 1.6/sqrt(3.2)
   // = 2/sqrt 5, and (2/sqrt 5)^10 = (4/5)^5 = 0.32768.
   d.state.light_model.local_viewer = true;
-  GLC_CHECK_COLOR(light_vertex(d, V, {0, 0, 1}).front_primary,
-                  Rgba(0.32768, 0.32768, 0.32768, 1), kExact, "2.14.1 h = VP + VP_e");
+  GLC_CHECK_COLOR(light_vertex(d, V, {0, 0, 1}).front_primary, Rgba(0.32768, 0.32768, 0.32768, 1),
+                  kExact, "2.14.1 h = VP + VP_e");
 }
 
 TEST_CASE("eight lights sum past 1 and clamp per channel", "[lighting]") {
@@ -203,8 +203,8 @@ TEST_CASE("disabled lights contribute nothing", "[lighting]") {
   d.state.lights[0].diffuse = {0.25, 0.25, 0.25, 1};
   d.state.lights[3].diffuse = {1, 1, 1, 1};  // not enabled
   d.state.front_material.diffuse = {1, 1, 1, 1};
-  GLC_CHECK_COLOR(light_vertex(d, {0, 0, 0}, {0, 0, 1}).front_primary,
-                  Rgba(0.25, 0.25, 0.25, 1), kExact, "2.14.1 sum over enabled lights");
+  GLC_CHECK_COLOR(light_vertex(d, {0, 0, 0}, {0, 0, 1}).front_primary, Rgba(0.25, 0.25, 0.25, 1),
+                  kExact, "2.14.1 sum over enabled lights");
   CHECK(make_draw_setup<double>(d).lighting.light_count == 1);
 }
 
@@ -237,8 +237,8 @@ TEST_CASE("the reflection specular model uses R . V", "[lighting]") {
     INFO("shininess " << shininess);
     d.state.front_material.shininess = shininess;
     const double e = std::pow(0.5, shininess);
-    GLC_CHECK_COLOR(light_vertex(d, {0, 0, 0}, {0, 0, 1}).front_primary, Rgba(e, e, e, 1),
-                    1e-12, "Phong (R . V)^s, R = 2N(N . L) - L");
+    GLC_CHECK_COLOR(light_vertex(d, {0, 0, 0}, {0, 0, 1}).front_primary, Rgba(e, e, e, 1), 1e-12,
+                    "Phong (R . V)^s, R = 2N(N . L) - L");
   }
 }
 

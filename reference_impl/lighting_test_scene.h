@@ -45,7 +45,9 @@ inline std::string str(const glm::dvec4& c) {
   out << "(" << c.r << ", " << c.g << ", " << c.b << ", " << c.a << ")";
   return out.str();
 }
-inline std::string str(const glm::dvec3& v) { return str(glm::dvec4(v, 0.0)); }
+inline std::string str(const glm::dvec3& v) {
+  return str(glm::dvec4(v, 0.0));
+}
 
 inline double max_abs_difference(const glm::dvec4& a, const glm::dvec4& b) {
   const glm::dvec4 d = glm::abs(a - b);
@@ -54,22 +56,22 @@ inline double max_abs_difference(const glm::dvec4& a, const glm::dvec4& b) {
 
 // Compares a computed colour with a hand-derived one; on failure Catch prints both and the
 // spec section.
-#define GLC_CHECK_COLOR(computed, expected, tolerance, section)                             \
-  do {                                                                                       \
-    const glm::dvec4 glc_computed_(computed);                                                \
-    const glm::dvec4 glc_expected_(expected);                                                \
-    INFO("spec " << (section) << ": hand-derived " << ::glc::test::str(glc_expected_)       \
-                 << ", computed " << ::glc::test::str(glc_computed_));                       \
-    CHECK(::glc::test::max_abs_difference(glc_computed_, glc_expected_) <= (tolerance));     \
+#define GLC_CHECK_COLOR(computed, expected, tolerance, section)                          \
+  do {                                                                                   \
+    const glm::dvec4 glc_computed_(computed);                                            \
+    const glm::dvec4 glc_expected_(expected);                                            \
+    INFO("spec " << (section) << ": hand-derived " << ::glc::test::str(glc_expected_)    \
+                 << ", computed " << ::glc::test::str(glc_computed_));                   \
+    CHECK(::glc::test::max_abs_difference(glc_computed_, glc_expected_) <= (tolerance)); \
   } while (false)
 
-#define GLC_CHECK_VALUE(computed, expected, tolerance, section)                             \
-  do {                                                                                       \
-    const double glc_computed_ = (computed);                                                 \
-    const double glc_expected_ = (expected);                                                 \
-    INFO("spec " << (section) << ": hand-derived " << glc_expected_ << ", computed "        \
-                 << glc_computed_);                                                          \
-    CHECK(std::abs(glc_computed_ - glc_expected_) <= (tolerance));                           \
+#define GLC_CHECK_VALUE(computed, expected, tolerance, section)                      \
+  do {                                                                               \
+    const double glc_computed_ = (computed);                                         \
+    const double glc_expected_ = (expected);                                         \
+    INFO("spec " << (section) << ": hand-derived " << glc_expected_ << ", computed " \
+                 << glc_computed_);                                                  \
+    CHECK(std::abs(glc_computed_ - glc_expected_) <= (tolerance));                   \
   } while (false)
 
 // Accurate to a few ulp of double for the short sums these tests make.

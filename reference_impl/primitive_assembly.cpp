@@ -60,12 +60,24 @@ std::vector<AssembledTriangle> assemble(Primitive primitive, int vertex_count,
                                         QuadDiagonal quad_diagonal) {
   Triangles out;
   switch (primitive) {
-    case Primitive::triangles: assemble_triangles(vertex_count, out); break;
-    case Primitive::triangle_strip: assemble_strip(vertex_count, out); break;
-    case Primitive::triangle_fan: assemble_fan(vertex_count, out); break;
-    case Primitive::quads: assemble_quads(vertex_count, quad_diagonal, out); break;
-    case Primitive::quad_strip: assemble_quad_strip(vertex_count, out); break;
-    case Primitive::polygon: assemble_polygon(vertex_count, out); break;
+    case Primitive::triangles:
+      assemble_triangles(vertex_count, out);
+      break;
+    case Primitive::triangle_strip:
+      assemble_strip(vertex_count, out);
+      break;
+    case Primitive::triangle_fan:
+      assemble_fan(vertex_count, out);
+      break;
+    case Primitive::quads:
+      assemble_quads(vertex_count, quad_diagonal, out);
+      break;
+    case Primitive::quad_strip:
+      assemble_quad_strip(vertex_count, out);
+      break;
+    case Primitive::polygon:
+      assemble_polygon(vertex_count, out);
+      break;
   }
   return out;
 }

@@ -21,9 +21,8 @@ struct CoverageCount {
   std::vector<int> count;
   CoverageCount(int width, int height) : w(width), h(height), count(std::size_t(w) * h, 0) {}
   void add(Pt a, Pt b, Pt c, const CoverageProfile& p) {
-    const TriangleCoverage t({snap_point(a.x, a.y, p), snap_point(b.x, b.y, p),
-                              snap_point(c.x, c.y, p)},
-                             p);
+    const TriangleCoverage t(
+        {snap_point(a.x, a.y, p), snap_point(b.x, b.y, p), snap_point(c.x, c.y, p)}, p);
     rasterize_triangle(t, w, h, [&](int x, int y) { ++count[std::size_t(y) * w + x]; });
   }
   int at(int x, int y) const { return count[std::size_t(y) * w + x]; }
@@ -140,24 +139,21 @@ std::vector<std::pair<int, int>> rectangle_pixels(const CoverageProfile& p) {
   return covered;
 }
 
-TEST_CASE("llvmpipe's rule takes centres on bottom and left edges, not top and right",
-          "[raster]") {
+TEST_CASE("llvmpipe's rule takes centres on bottom and left edges, not top and right", "[raster]") {
   const auto covered = rectangle_pixels(CoverageProfile::llvmpipe());
   REQUIRE(covered.size() == 16);
   CHECK(covered.front() == std::pair{2, 3});  // bottom-left corner: left and bottom edges in
   CHECK(covered.back() == std::pair{5, 6});   // top row 7 and right column 6 out
 }
 
-TEST_CASE("softpipe's rule takes centres on bottom and right edges, not top and left",
-          "[raster]") {
+TEST_CASE("softpipe's rule takes centres on bottom and right edges, not top and left", "[raster]") {
   const auto covered = rectangle_pixels(CoverageProfile::softpipe());
   REQUIRE(covered.size() == 16);
   CHECK(covered.front() == std::pair{3, 3});
   CHECK(covered.back() == std::pair{6, 6});
 }
 
-TEST_CASE("centres on a sloped shared edge go to the triangle on the profile's side",
-          "[raster]") {
+TEST_CASE("centres on a sloped shared edge go to the triangle on the profile's side", "[raster]") {
   // The diagonal x + y = 9 runs through the centres with px + py = 8.
   for (const CoverageProfile& p : profiles()) {
     CoverageCount lower(10, 10), upper(10, 10);

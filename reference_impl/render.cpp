@@ -93,7 +93,7 @@ template <typename Real>
 struct WindowPolygon {
   std::vector<WindowVertex<Real>> vertices;
   bool front = true;
-  bool back_colors = false;  // two-sided lighting and back-facing: use the back colours
+  bool back_colors = false;         // two-sided lighting and back-facing: use the back colours
   RVec4<Real> flat_color{Real(0)};  // colour sum of the provoking vertex (spec 2.14.7)
   bool flat_undefined = false;
 };
@@ -197,8 +197,7 @@ class DrawRenderer {
                   const WindowPolygon<Real>& w) {
     int a = i, b = (i + 1) % 3;
     if (std::tie(grid[b].x, grid[b].y) < std::tie(grid[a].x, grid[a].y)) std::swap(a, b);
-    EdgeUse<Real>& use =
-        edge_uses_[EdgeKey{grid[a].x, grid[a].y, grid[b].x, grid[b].y, w.front}];
+    EdgeUse<Real>& use = edge_uses_[EdgeKey{grid[a].x, grid[a].y, grid[b].x, grid[b].y, w.front}];
     if (use.uses++ == 0) {
       use.first = tri[a]->varyings;
       use.second = tri[b]->varyings;

@@ -19,8 +19,7 @@ Scene empty_scene(int w, int h) {
   return s;
 }
 
-Vertex vtx(double x, double y, double z, Rgba color = {1, 1, 1, 1},
-           glm::dvec3 normal = {0, 0, 1}) {
+Vertex vtx(double x, double y, double z, Rgba color = {1, 1, 1, 1}, glm::dvec3 normal = {0, 0, 1}) {
   Vertex v;
   v.position = {x, y, z, 1};
   v.color = color;
@@ -35,11 +34,17 @@ Draw draw_of(Primitive p, std::vector<Vertex> vertices) {
   return d;
 }
 
-const std::uint8_t* px(const Image& im, int x, int y) { return im.pixel(x, y); }
-float red_float(const Image& im, int x, int y) { return im.rgba_float[im.index(x, y) * 4]; }
+const std::uint8_t* px(const Image& im, int x, int y) {
+  return im.pixel(x, y);
+}
+float red_float(const Image& im, int x, int y) {
+  return im.rgba_float[im.index(x, y) * 4];
+}
 
 // Vertex i's colour: red = 20 (i + 1) / 255, so an 8-bit red names the vertex.
-Rgba numbered(int i) { return {20.0 * (i + 1) / 255, 0, 0, 1}; }
+Rgba numbered(int i) {
+  return {20.0 * (i + 1) / 255, 0, 0, 1};
+}
 
 std::set<int> reds_in(const Image& im) {
   std::set<int> reds;
@@ -49,8 +54,7 @@ std::set<int> reds_in(const Image& im) {
   return reds;
 }
 
-TEST_CASE("flat shading takes the provoking vertex's colour for each primitive type",
-          "[render]") {
+TEST_CASE("flat shading takes the provoking vertex's colour for each primitive type", "[render]") {
   struct Case {
     Primitive primitive;
     std::vector<glm::dvec2> xy;
@@ -67,16 +71,26 @@ TEST_CASE("flat shading takes the provoking vertex's colour for each primitive t
        {{0, -0.9}, {0.9, 0}, {0.6, 0.6}, {0, 0.9}, {-0.6, 0.6}, {-0.9, 0}},
        {2, 3, 4, 5}},
       {Primitive::quads,
-       {{-0.9, -0.5}, {-0.1, -0.5}, {-0.1, 0.5}, {-0.9, 0.5},
-        {0.1, -0.5}, {0.9, -0.5}, {0.9, 0.5}, {0.1, 0.5}},
+       {{-0.9, -0.5},
+        {-0.1, -0.5},
+        {-0.1, 0.5},
+        {-0.9, 0.5},
+        {0.1, -0.5},
+        {0.9, -0.5},
+        {0.9, 0.5},
+        {0.1, 0.5}},
        {3, 7}},
       {Primitive::quad_strip,
-       {{-0.9, -0.5}, {-0.9, 0.5}, {-0.3, -0.5}, {-0.3, 0.5},
-        {0.3, -0.5}, {0.3, 0.5}, {0.9, -0.5}, {0.9, 0.5}},
+       {{-0.9, -0.5},
+        {-0.9, 0.5},
+        {-0.3, -0.5},
+        {-0.3, 0.5},
+        {0.3, -0.5},
+        {0.3, 0.5},
+        {0.9, -0.5},
+        {0.9, 0.5}},
        {3, 5, 7}},
-      {Primitive::polygon,
-       {{0, -0.9}, {0.9, -0.2}, {0.5, 0.8}, {-0.5, 0.8}, {-0.9, -0.2}},
-       {0}},
+      {Primitive::polygon, {{0, -0.9}, {0.9, -0.2}, {0.5, 0.8}, {-0.5, 0.8}, {-0.9, -0.2}}, {0}},
   };
   for (const Case& c : cases) {
     Scene s = empty_scene(64, 64);
@@ -93,7 +107,9 @@ TEST_CASE("flat shading takes the provoking vertex's colour for each primitive t
 }
 
 // A camera at the origin looking down -z: fovy 90 degrees, aspect 1, near 1, far 30.
-glm::dmat4 camera() { return glm::perspective(M_PI / 2, 1.0, 1.0, 30.0); }
+glm::dmat4 camera() {
+  return glm::perspective(M_PI / 2, 1.0, 1.0, 30.0);
+}
 
 bool inside_convex(glm::dvec2 p, const std::vector<glm::dvec2>& poly, double margin) {
   for (std::size_t i = 0; i < poly.size(); ++i) {
@@ -153,9 +169,9 @@ TEST_CASE("smooth shading is perspective-correct", "[render]") {
   // ray meets the floor at z_e = 1 / y_d = -2.78261, so red = 0.956522. Interpolating in
   // window space instead would give 1 - (20.5 - 16) / 14.4 = 0.6875.
   Scene s = empty_scene(64, 64);
-  Draw d = draw_of(Primitive::quads, {vtx(-10, -1, -2, {1, 0, 0, 1}), vtx(10, -1, -2, {1, 0, 0, 1}),
-                                      vtx(10, -1, -20, {0, 0, 0, 1}),
-                                      vtx(-10, -1, -20, {0, 0, 0, 1})});
+  Draw d =
+      draw_of(Primitive::quads, {vtx(-10, -1, -2, {1, 0, 0, 1}), vtx(10, -1, -2, {1, 0, 0, 1}),
+                                 vtx(10, -1, -20, {0, 0, 0, 1}), vtx(-10, -1, -20, {0, 0, 0, 1})});
   d.projection = camera();
   s.draws.push_back(d);
   const double expected = (1 / -0.359375 + 20) / 18;
@@ -208,11 +224,10 @@ TEST_CASE("depth is stored with the profile's rounding", "[render]") {
 // A counter-clockwise triangle on the left half, a clockwise one on the right half.
 Scene two_windings(bool two_side) {
   Scene s = empty_scene(64, 32);
-  Draw d = draw_of(Primitive::triangles,
-                   {vtx(-0.9, -0.8, 0), vtx(-0.1, -0.8, 0), vtx(-0.5, 0.8, 0),
-                    vtx(0.1, -0.8, 0, {1, 1, 1, 1}, {0, 0, -1}),
-                    vtx(0.5, 0.8, 0, {1, 1, 1, 1}, {0, 0, -1}),
-                    vtx(0.9, -0.8, 0, {1, 1, 1, 1}, {0, 0, -1})});
+  Draw d = draw_of(Primitive::triangles, {vtx(-0.9, -0.8, 0), vtx(-0.1, -0.8, 0), vtx(-0.5, 0.8, 0),
+                                          vtx(0.1, -0.8, 0, {1, 1, 1, 1}, {0, 0, -1}),
+                                          vtx(0.5, 0.8, 0, {1, 1, 1, 1}, {0, 0, -1}),
+                                          vtx(0.9, -0.8, 0, {1, 1, 1, 1}, {0, 0, -1})});
   FixedFunctionState& st = d.state;
   st.enable.lighting = true;
   st.lights[0].enabled = true;
@@ -266,7 +281,6 @@ TEST_CASE("two-sided lighting gives back-facing polygons the back colour", "[ren
   CHECK(px(im, left, y)[0] == 0);
   CHECK(px(im, right, y)[1] == 0);
 }
-
 
 // A unit sphere as independent triangles, normals equal to positions (counter-clockwise seen
 // from outside).
@@ -322,8 +336,7 @@ TEST_CASE("Gouraud misses a mid-triangle highlight that Phong shows", "[render]"
   const std::array<double, 3> bary = {cross2(p, b, c) / whole, cross2(a, p, c) / whole,
                                       cross2(a, b, p) / whole};
   REQUIRE(*std::min_element(bary.begin(), bary.end()) > 0.05);  // well inside the triangle
-  const glm::dvec3 h =
-      glm::normalize(bary[0] * tri[0] + bary[1] * tri[1] + bary[2] * tri[2]);
+  const glm::dvec3 h = glm::normalize(bary[0] * tri[0] + bary[1] * tri[1] + bary[2] * tri[2]);
   const glm::dvec3 v(0, 0, 1);
   const glm::dvec3 L = 2 * glm::dot(h, v) * h - v;
 
@@ -441,9 +454,9 @@ TEST_CASE("the edge mask marks the drawn surface's outline, not its shared edges
 TEST_CASE("the edge mask marks shared edges across which the colour jumps", "[render]") {
   // The quad of the test above as a two-triangle strip: the diagonal v1-v2 from window (4, 4)
   // to (28, 28) is shared. Pixel (16, 15) has its centre 0.71 px from it.
-  const std::vector<Vertex> strip = {vtx(-0.75, 0.75, 0, numbered(0)), vtx(-0.75, -0.75, 0,
-                                     numbered(1)), vtx(0.75, 0.75, 0, numbered(2)),
-                                     vtx(0.75, -0.75, 0, numbered(3))};
+  const std::vector<Vertex> strip = {
+      vtx(-0.75, 0.75, 0, numbered(0)), vtx(-0.75, -0.75, 0, numbered(1)),
+      vtx(0.75, 0.75, 0, numbered(2)), vtx(0.75, -0.75, 0, numbered(3))};
   Scene smooth = empty_scene(32, 32);
   smooth.draws.push_back(draw_of(Primitive::triangle_strip, strip));
   const Image sm = render(smooth);
@@ -460,9 +473,8 @@ TEST_CASE("the edge mask marks shared edges across which the colour jumps", "[re
   // not): other colours along the same edge make it a jump too.
   Scene split = empty_scene(32, 32);
   split.draws.push_back(draw_of(
-      Primitive::triangles,
-      {strip[0], strip[1], strip[2], vtx(-0.75, -0.75, 0, numbered(5)),
-       vtx(0.75, -0.75, 0, numbered(6)), vtx(0.75, 0.75, 0, numbered(7))}));
+      Primitive::triangles, {strip[0], strip[1], strip[2], vtx(-0.75, -0.75, 0, numbered(5)),
+                             vtx(0.75, -0.75, 0, numbered(6)), vtx(0.75, 0.75, 0, numbered(7))}));
   const Image sp = render(split);
   CHECK(sp.edge_mask[sp.index(16, 15)] == 1);
 }
@@ -483,11 +495,10 @@ TEST_CASE("pixels lit from an undefined vertex are marked undefined", "[render]"
   // A zero normal under GL_NORMALIZE is undefined (spec 2.11.3); the triangle on the right has
   // a good normal.
   Scene s = empty_scene(64, 32);
-  Draw d = draw_of(Primitive::triangles,
-                   {vtx(-0.9, -0.8, 0, {1, 1, 1, 1}, {0, 0, 0}),
-                    vtx(-0.1, -0.8, 0, {1, 1, 1, 1}, {0, 0, 0}),
-                    vtx(-0.5, 0.8, 0, {1, 1, 1, 1}, {0, 0, 0}), vtx(0.1, -0.8, 0),
-                    vtx(0.9, -0.8, 0), vtx(0.5, 0.8, 0)});
+  Draw d = draw_of(Primitive::triangles, {vtx(-0.9, -0.8, 0, {1, 1, 1, 1}, {0, 0, 0}),
+                                          vtx(-0.1, -0.8, 0, {1, 1, 1, 1}, {0, 0, 0}),
+                                          vtx(-0.5, 0.8, 0, {1, 1, 1, 1}, {0, 0, 0}),
+                                          vtx(0.1, -0.8, 0), vtx(0.9, -0.8, 0), vtx(0.5, 0.8, 0)});
   d.state.enable.lighting = true;
   d.state.enable.normalize = true;
   d.state.lights[0].enabled = true;

@@ -76,15 +76,15 @@ TEST_CASE("colour material, enables, shading and facing default to the spec's va
   const FixedFunctionState s;
   CHECK(s.color_material.face == Face::front_and_back);                    // 6.2 Lighting
   CHECK(s.color_material.mode == ColorMaterialMode::ambient_and_diffuse);  // 6.2 Lighting
-  CHECK_FALSE(s.enable.lighting);        // 6.2 Lighting: LIGHTING
-  CHECK_FALSE(s.enable.color_material);  // 6.2 Lighting: COLOR_MATERIAL
-  CHECK_FALSE(s.enable.normalize);       // 6.2 Transformation: NORMALIZE
-  CHECK_FALSE(s.enable.rescale_normal);  // 6.2 Transformation: RESCALE_NORMAL
-  CHECK_FALSE(s.enable.cull_face);       // 6.2 Rasterization: CULL_FACE
-  CHECK_FALSE(s.enable.depth_test);      // 6.2 Pixel Operations: DEPTH_TEST
-  CHECK(s.shade_model == ShadeModel::smooth);  // 6.2 Coloring: SHADE_MODEL
-  CHECK(s.front_face == FrontFace::ccw);       // 6.2 Rasterization: FRONT_FACE
-  CHECK(s.cull_face == Face::back);            // 6.2 Rasterization: CULL_FACE_MODE
+  CHECK_FALSE(s.enable.lighting);                                          // 6.2 Lighting: LIGHTING
+  CHECK_FALSE(s.enable.color_material);                   // 6.2 Lighting: COLOR_MATERIAL
+  CHECK_FALSE(s.enable.normalize);                        // 6.2 Transformation: NORMALIZE
+  CHECK_FALSE(s.enable.rescale_normal);                   // 6.2 Transformation: RESCALE_NORMAL
+  CHECK_FALSE(s.enable.cull_face);                        // 6.2 Rasterization: CULL_FACE
+  CHECK_FALSE(s.enable.depth_test);                       // 6.2 Pixel Operations: DEPTH_TEST
+  CHECK(s.shade_model == ShadeModel::smooth);             // 6.2 Coloring: SHADE_MODEL
+  CHECK(s.front_face == FrontFace::ccw);                  // 6.2 Rasterization: FRONT_FACE
+  CHECK(s.cull_face == Face::back);                       // 6.2 Rasterization: CULL_FACE_MODE
   CHECK(s.specular_model == SpecularModel::half_vector);  // GL's own equation (2.14.1)
 }
 

@@ -4,8 +4,7 @@ namespace glc {
 
 template <typename Real>
 VertexTransform<Real> make_vertex_transform(const glm::dmat4& modelview,
-                                            const glm::dmat4& projection,
-                                            const Enables& enable) {
+                                            const glm::dmat4& projection, const Enables& enable) {
   VertexTransform<Real> vt;
   // Converted to Real before inverting, so the float instantiation computes in float throughout
   // as a float pipeline would.
@@ -43,11 +42,10 @@ EyeVertex<Real> transform_vertex(const VertexTransform<Real>& vt, const Vertex& 
   return out;
 }
 
-#define GLC_INSTANTIATE_VERTEX_STAGE(Real)                                                      \
-  template VertexTransform<Real> make_vertex_transform<Real>(const glm::dmat4&,                 \
-                                                             const glm::dmat4&, const Enables&); \
-  template RVec3<Real> eye_normal<Real>(const VertexTransform<Real>&, const RVec3<Real>&,       \
-                                        bool&);                                                 \
+#define GLC_INSTANTIATE_VERTEX_STAGE(Real)                                                         \
+  template VertexTransform<Real> make_vertex_transform<Real>(const glm::dmat4&, const glm::dmat4&, \
+                                                             const Enables&);                      \
+  template RVec3<Real> eye_normal<Real>(const VertexTransform<Real>&, const RVec3<Real>&, bool&);  \
   template EyeVertex<Real> transform_vertex<Real>(const VertexTransform<Real>&, const Vertex&);
 
 GLC_INSTANTIATE_VERTEX_STAGE(float)

@@ -22,8 +22,7 @@ struct VertexTransform {
 
 template <typename Real>
 VertexTransform<Real> make_vertex_transform(const glm::dmat4& modelview,
-                                            const glm::dmat4& projection,
-                                            const Enables& enable);
+                                            const glm::dmat4& projection, const Enables& enable);
 
 // Spec 2.11.3: n' = n M^-1, then n' scaled by f under GL_RESCALE_NORMAL, then divided by its
 // length under GL_NORMALIZE; with neither, a non-unit normal is left as it is. The spec leaves

@@ -12,8 +12,8 @@ namespace {
 
 using test::kExact;
 
-EyeVertex<double> transformed(const glm::dmat4& modelview, const Enables& enable,
-                              glm::dvec3 normal, glm::dvec4 position = {0, 0, 0, 1},
+EyeVertex<double> transformed(const glm::dmat4& modelview, const Enables& enable, glm::dvec3 normal,
+                              glm::dvec4 position = {0, 0, 0, 1},
                               const glm::dmat4& projection = glm::dmat4(1.0)) {
   Vertex v;
   v.position = position;
@@ -118,8 +118,8 @@ TEST_CASE("a singular modelview is flagged and gives finite normals", "[vertex]"
 }
 
 TEST_CASE("the float vertex stage agrees with the double one", "[vertex]") {
-  const glm::dmat4 modelview = glm::rotate(glm::scale(glm::dmat4(1.0), {3, 0.5, 2}), 0.7,
-                                           glm::dvec3(1, 2, 3));
+  const glm::dmat4 modelview =
+      glm::rotate(glm::scale(glm::dmat4(1.0), {3, 0.5, 2}), 0.7, glm::dvec3(1, 2, 3));
   Enables normalize;
   normalize.normalize = true;
   Vertex v;

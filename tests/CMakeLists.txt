@@ -30,3 +30,12 @@ foreach(case_file ${case_files})
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties("mesa: ${case_name}" PROPERTIES LABELS "${case_folder};mesa" TIMEOUT 300)
 endforeach()
+
+# Every C++ file as .clang-format says (STYLE.md): the check fails on the first difference.
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  add_test(NAME "format: clang-format --dry-run --Werror"
+    COMMAND sh -c "git ls-files -z '*.cpp' '*.h' | xargs -0 '${CLANG_FORMAT}' --dry-run --Werror"
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties("format: clang-format --dry-run --Werror" PROPERTIES LABELS format)
+endif()

@@ -24,7 +24,9 @@ struct Outcome {
   bool output_written = false;
 };
 
-std::string shell_quoted(const std::string& s) { return "'" + s + "'"; }
+std::string shell_quoted(const std::string& s) {
+  return "'" + s + "'";
+}
 
 // Runs the program on tests/bad_cases/NAME.yaml from the repository root.
 Outcome run_case(const std::string& name, const fs::path& scratch) {
@@ -45,8 +47,8 @@ Outcome run_case(const std::string& name, const fs::path& scratch) {
 
 std::vector<std::string> corpus_names() {
   std::vector<std::string> names;
-  for (const fs::directory_entry& e : fs::directory_iterator(fs::path(GLC_SOURCE_DIR) /
-                                                             "tests/bad_cases"))
+  for (const fs::directory_entry& e :
+       fs::directory_iterator(fs::path(GLC_SOURCE_DIR) / "tests/bad_cases"))
     if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
   std::sort(names.begin(), names.end());
   return names;

@@ -17,11 +17,11 @@ namespace {
 namespace fs = std::filesystem;
 
 struct Probe {
-  const char* yaml_lights;    // the `lights:` / `material:` part of a case
-  GLenum light_or_face;       // the first argument of glLightf / glMaterialf
+  const char* yaml_lights;  // the `lights:` / `material:` part of a case
+  GLenum light_or_face;     // the first argument of glLightf / glMaterialf
   GLenum pname;
   float value;
-  GLenum expected;            // GL_NO_ERROR for accepted values
+  GLenum expected;  // GL_NO_ERROR for accepted values
 };
 
 // One light (or the material) with one parameter set; the rest of the case is fixed.
@@ -35,8 +35,7 @@ const Probe kProbes[] = {
     {"lights: [{index: 0, spot_exponent: -0.5}]", GL_LIGHT0, GL_SPOT_EXPONENT, -0.5f,
      GL_INVALID_VALUE},
     {"lights: [{index: 0, spot_exponent: 128}]", GL_LIGHT0, GL_SPOT_EXPONENT, 128, GL_NO_ERROR},
-    {"lights: [{index: 0, spot_cutoff: 90.5}]", GL_LIGHT0, GL_SPOT_CUTOFF, 90.5f,
-     GL_INVALID_VALUE},
+    {"lights: [{index: 0, spot_cutoff: 90.5}]", GL_LIGHT0, GL_SPOT_CUTOFF, 90.5f, GL_INVALID_VALUE},
     {"lights: [{index: 0, spot_cutoff: 179.9}]", GL_LIGHT0, GL_SPOT_CUTOFF, 179.9f,
      GL_INVALID_VALUE},
     {"lights: [{index: 0, spot_cutoff: -1}]", GL_LIGHT0, GL_SPOT_CUTOFF, -1, GL_INVALID_VALUE},
@@ -44,8 +43,8 @@ const Probe kProbes[] = {
     {"lights: [{index: 0, spot_cutoff: 0}]", GL_LIGHT0, GL_SPOT_CUTOFF, 0, GL_NO_ERROR},
     {"lights: [{index: 0, spot_cutoff: 90}]", GL_LIGHT0, GL_SPOT_CUTOFF, 90, GL_NO_ERROR},
     {"lights: [{index: 0, spot_cutoff: 180}]", GL_LIGHT0, GL_SPOT_CUTOFF, 180, GL_NO_ERROR},
-    {"lights: [{index: 0, constant_attenuation: -0.1}]", GL_LIGHT0, GL_CONSTANT_ATTENUATION,
-     -0.1f, GL_INVALID_VALUE},
+    {"lights: [{index: 0, constant_attenuation: -0.1}]", GL_LIGHT0, GL_CONSTANT_ATTENUATION, -0.1f,
+     GL_INVALID_VALUE},
     {"lights: [{index: 0, linear_attenuation: -0.1}]", GL_LIGHT0, GL_LINEAR_ATTENUATION, -0.1f,
      GL_INVALID_VALUE},
     {"lights: [{index: 0, quadratic_attenuation: -0.1}]", GL_LIGHT0, GL_QUADRATIC_ATTENUATION,
@@ -54,8 +53,7 @@ const Probe kProbes[] = {
      GL_NO_ERROR},
     {"lights: [{index: 7, spot_cutoff: 45}]", GL_LIGHT0 + 7, GL_SPOT_CUTOFF, 45, GL_NO_ERROR},
     {"lights: [{index: 8, spot_cutoff: 45}]", GL_LIGHT0 + 8, GL_SPOT_CUTOFF, 45, GL_INVALID_ENUM},
-    {"lights: [{index: -1, spot_cutoff: 45}]", GL_LIGHT0 - 1, GL_SPOT_CUTOFF, 45,
-     GL_INVALID_ENUM},
+    {"lights: [{index: -1, spot_cutoff: 45}]", GL_LIGHT0 - 1, GL_SPOT_CUTOFF, 45, GL_INVALID_ENUM},
 };
 
 // The GL error name the loader puts in its message, or "" when it loads the case.

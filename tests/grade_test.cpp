@@ -18,7 +18,9 @@ namespace {
 const std::string kSource = GLC_SOURCE_DIR;
 const std::string kRubric = kSource + "/examples/grading/phong_rubric.yaml";
 
-std::string in_quotes(const fs::path& p) { return "'" + p.string() + "'"; }
+std::string in_quotes(const fs::path& p) {
+  return "'" + p.string() + "'";
+}
 
 std::string grade_args(const fs::path& submissions, const fs::path& rubric, const fs::path& out,
                        const std::string& more = "") {
@@ -33,9 +35,12 @@ std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     if (quoted_field) {
-      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') rows.back().back() += text[++i];
-      else if (c == '"') quoted_field = false;
-      else rows.back().back() += c;
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"')
+        rows.back().back() += text[++i];
+      else if (c == '"')
+        quoted_field = false;
+      else
+        rows.back().back() += c;
     } else if (c == '"') {
       quoted_field = true;
     } else if (c == ',') {
@@ -86,8 +91,8 @@ TEST_CASE("grade: the sample class gets its marks, one report per student and a 
   CHECK(alice.at("max_points") == "10");
   CHECK(alice.at("percent") == "100.0");
   CHECK(alice.at("status") == "graded");
-  for (const char* item : {"basics/ambient_diffuse", "directional/positional",
-                           "basics/specular_32", "shading/coarse_phong"}) {
+  for (const char* item : {"basics/ambient_diffuse", "directional/positional", "basics/specular_32",
+                           "shading/coarse_phong"}) {
     CHECK(alice.at(item) == "pass");
     CHECK(std::stoi(alice.at(std::string(item) + " max LSB")) <= 1);
   }

@@ -5,12 +5,12 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <algorithm>
 
 #include <catch2/catch.hpp>
 
@@ -109,7 +109,7 @@ TEST_CASE("every Mesa backend renders the lit sphere in a child and reports its 
     CHECK(r.seconds > 0);
     images[e.backend] = *r.image;
   }
-  CHECK(max_difference(images["osmesa"], images["egl"]) == 0);         // MESA_NOTES.md
+  CHECK(max_difference(images["osmesa"], images["egl"]) == 0);  // MESA_NOTES.md
   CHECK(max_difference(images["osmesa"], images["glsl-gouraud"]) <= 1);
   CHECK(max_difference(images["osmesa"], images["osmesa-softpipe"]) <= 1);
   // Per-fragment lighting differs from per-vertex by design, but is the same lit sphere.
@@ -123,8 +123,8 @@ TEST_CASE("a crashing and an endless render become crash and timeout and leave t
   const Scratch scratch;
   const std::string sphere = scratch.write("sphere.yaml", kLitSphere);
   // A stand-in for a driver that dies mid-render: says something on stderr, then SIGSEGV.
-  const std::string crasher = scratch.write(
-      "crash.sh", "#!/bin/sh\necho 'llvmpipe: about to crash' >&2\nkill -SEGV $$\n");
+  const std::string crasher =
+      scratch.write("crash.sh", "#!/bin/sh\necho 'llvmpipe: about to crash' >&2\nkill -SEGV $$\n");
   chmod(crasher.c_str(), 0755);
   const std::string vert = scratch.write("plain.vert", kPlainVertex);
   const std::string endless = scratch.write("endless.frag", kEndlessFragment);

@@ -32,9 +32,8 @@ struct Scratch {
 
   Run render(const std::string& args) const {
     const std::string err = path("stderr.txt");
-    const int status =
-        std::system((std::string(GLC_PROGRAM) + " render " + args + " >/dev/null 2>" + err)
-                        .c_str());
+    const int status = std::system(
+        (std::string(GLC_PROGRAM) + " render " + args + " >/dev/null 2>" + err).c_str());
     std::ifstream in(err);
     std::stringstream text;
     text << in.rdbuf();
@@ -42,8 +41,9 @@ struct Scratch {
   }
 };
 
-const char* kQuad = "size: [16, 16]\nenable: [lighting]\nlights: [{index: 0}]\n"
-                    "draws:\n  - mesh: {grid: {n: 1, size: 2}}\n";
+const char* kQuad =
+    "size: [16, 16]\nenable: [lighting]\nlights: [{index: 0}]\n"
+    "draws:\n  - mesh: {grid: {n: 1, size: 2}}\n";
 
 TEST_CASE("render exits 0 and writes the PNG for every Mesa backend") {
   const Scratch s;
@@ -79,8 +79,8 @@ TEST_CASE("render exits 2 for a bad case or bad options and writes nothing") {
 
 TEST_CASE("render exits 3 when the backend cannot express the case and 1 on a compile error") {
   const Scratch s;
-  const std::string reflection = s.write(
-      "reflection.yaml", std::string(kQuad) + "specular_model: reflection\n");
+  const std::string reflection =
+      s.write("reflection.yaml", std::string(kQuad) + "specular_model: reflection\n");
   const std::string out = s.path("out.png");
   Run r = s.render(reflection + " --backend osmesa -o " + out);
   INFO(r.err);

@@ -10,10 +10,9 @@ namespace {
 constexpr const char* kChromium = "/usr/bin/chromium";
 
 std::string chromium(const fs::path& dir, const std::string& arguments) {
-  const std::string command = std::string(kChromium) +
-                              " --headless --no-sandbox --disable-gpu --user-data-dir='" +
-                              (dir / "chromium-profile").string() + "' " + arguments +
-                              " 2>/dev/null";
+  const std::string command =
+      std::string(kChromium) + " --headless --no-sandbox --disable-gpu --user-data-dir='" +
+      (dir / "chromium-profile").string() + "' " + arguments + " 2>/dev/null";
   std::string out;
   FILE* pipe = ::popen(command.c_str(), "r");
   if (!pipe) return out;

@@ -1,7 +1,7 @@
-#include <catch2/catch.hpp>
-#include <csignal>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
+#include <catch2/catch.hpp>
+#include <csignal>
 
 #include "tests/run_helpers.h"
 
@@ -78,8 +78,8 @@ TEST_CASE("run: a case that does not load exits 2 before anything is written") {
 TEST_CASE("run: bad options exit 2 with the usage") {
   const fs::path dir = fresh_dir("run_options");
   write_text(dir / "cases/demo/a.yaml", sphere_case(kFloatCompare));
-  for (const char* bad : {"--shard 3/2", "--shard x", "-j 0", "--backends nosuch",
-                          "--filter '('", "--frobnicate 1"}) {
+  for (const char* bad : {"--shard 3/2", "--shard x", "-j 0", "--backends nosuch", "--filter '('",
+                          "--frobnicate 1"}) {
     const CommandResult r = run_glconform(run_args(dir, bad));
     INFO(bad << "\n" << r.output);
     CHECK(r.exit_code == 2);
@@ -101,8 +101,8 @@ TEST_CASE("run: an interrupted run leaves a valid partial report") {
     ::dup2(out[1], 2);
     ::close(out[0]);
     const std::string cases = (dir / "cases").string(), report = (dir / "out").string();
-    ::execl(GLC_PROGRAM, GLC_PROGRAM, "run", cases.c_str(), "--cases-root", cases.c_str(),
-            "--out", report.c_str(), "--backends", "osmesa,glsl-phong", "-j", "1", nullptr);
+    ::execl(GLC_PROGRAM, GLC_PROGRAM, "run", cases.c_str(), "--cases-root", cases.c_str(), "--out",
+            report.c_str(), "--backends", "osmesa,glsl-phong", "-j", "1", nullptr);
     ::_exit(127);
   }
   ::close(out[1]);

@@ -12,13 +12,15 @@ Image grey(int w, int h, std::uint8_t v) {
   return image;
 }
 
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+std::string q(const fs::path& p) {
+  return "'" + p.string() + "'";
+}
 
 TEST_CASE("diff: idiff exit codes for pass warn fail size mismatch and file error") {
   const fs::path dir = fresh_dir("diff");
   const Image a = grey(16, 16, 100);
   Image b = a;
-  b.pixel(3, 4)[0] = 110;  // 10 LSB
+  b.pixel(3, 4)[0] = 110;           // 10 LSB
   Image edge = grey(16, 16, 0);     // columns 0..7 white
   Image shifted = grey(16, 16, 0);  // columns 0..8 white: the edge moved by one pixel
   for (int y = 0; y < 16; ++y)
@@ -42,8 +44,7 @@ TEST_CASE("diff: idiff exit codes for pass warn fail size mismatch and file erro
   CHECK(read_png((dir / "mask.png").string()).pixel(3, 4)[0] == 255);
   CHECK(run_glconform("diff " + q(dir / "a.png") + " " + q(dir / "b.png") + " --threshold 10")
             .exit_code == 0);
-  CHECK(run_glconform("diff " + q(dir / "edge.png") + " " + q(dir / "shifted.png")).exit_code ==
-        2);
+  CHECK(run_glconform("diff " + q(dir / "edge.png") + " " + q(dir / "shifted.png")).exit_code == 2);
   const CommandResult warn =
       run_glconform("diff " + q(dir / "edge.png") + " " + q(dir / "shifted.png") + " --edge 1");
   CHECK(warn.exit_code == 1);

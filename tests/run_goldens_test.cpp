@@ -10,8 +10,8 @@ TEST_CASE("goldens: missing then refused in CI then written atomically then exac
   const fs::path dir = fresh_dir("goldens");
   write_text(dir / "cases/demo/lit.yaml", sphere_case());
   const std::string args = "'" + (dir / "cases").string() + "' --cases-root '" +
-                           (dir / "cases").string() + "' --goldens '" +
-                           (dir / "goldens").string() + "'";
+                           (dir / "cases").string() + "' --goldens '" + (dir / "goldens").string() +
+                           "'";
   const CommandResult missing = run_glconform("goldens --check " + args);
   CHECK(missing.exit_code == 1);
   CHECK_THAT(missing.output, Catch::Contains("MISSING"));

@@ -6,7 +6,9 @@
 namespace glc {
 namespace {
 
-std::string suite_root() { return std::string(GLC_SOURCE_DIR) + "/cases"; }
+std::string suite_root() {
+  return std::string(GLC_SOURCE_DIR) + "/cases";
+}
 
 std::set<std::string> names_of(const std::vector<PlannedCase>& plan) {
   std::set<std::string> names;
@@ -54,11 +56,11 @@ TEST_CASE("default comparisons pit every Mesa path against the reference that mo
   const auto plan = plan_comparisons(load("basics/ambient_only"), {});
   REQUIRE(plan.size() == 5);
   std::set<std::string> pairs;
-  for (const PlannedComparison& c : plan) pairs.insert(c.expected.label() + " vs " + c.actual.label());
-  CHECK(pairs == std::set<std::string>{"reference vs osmesa", "reference vs egl",
-                                       "reference vs glsl-gouraud",
-                                       "reference[softpipe] vs osmesa-softpipe",
-                                       "reference-phong vs glsl-phong"});
+  for (const PlannedComparison& c : plan)
+    pairs.insert(c.expected.label() + " vs " + c.actual.label());
+  CHECK(pairs == std::set<std::string>{
+                     "reference vs osmesa", "reference vs egl", "reference vs glsl-gouraud",
+                     "reference[softpipe] vs osmesa-softpipe", "reference-phong vs glsl-phong"});
   CHECK(plan[0].tolerance.threshold == 1);
   CHECK(plan[0].tolerance.edge == 1);
 }

@@ -8,8 +8,8 @@
 #include <set>
 #include <sstream>
 
-#include <catch2/catch.hpp>
 #include <yaml-cpp/yaml.h>
+#include <catch2/catch.hpp>
 
 #include "harness/case/json_schema.h"
 #include "harness/case/load_case.h"
@@ -42,10 +42,10 @@ std::vector<fs::path> files_under(const fs::path& dir, const std::string& extens
 const std::set<std::string> kUnparseable = {"yaml_unclosed_flow_list", "yaml_tab_indentation",
                                             "yaml_bad_indentation", "second_document"};
 const std::set<std::string> kBeyondSchema = {
-    "duplicate_top_key",     "duplicate_material_key",  "light_listed_twice",
-    "look_at_eye_is_center", "look_at_up_parallel",     "ortho_left_equals_right",
-    "rotate_zero_axis",      "primitive_with_mesh",     "reflection_compared_with_osmesa",
-    "nan_diffuse",           "infinite_position",       "duplicate_key_in_flow_mapping"};
+    "duplicate_top_key",     "duplicate_material_key", "light_listed_twice",
+    "look_at_eye_is_center", "look_at_up_parallel",    "ortho_left_equals_right",
+    "rotate_zero_axis",      "primitive_with_mesh",    "reflection_compared_with_osmesa",
+    "nan_diffuse",           "infinite_position",      "duplicate_key_in_flow_mapping"};
 
 }  // namespace
 
@@ -74,8 +74,8 @@ TEST_CASE("the schema rejects every bad case whose mistake a schema can express"
     const std::string name = path.stem().string();
     if (kUnparseable.count(name)) continue;
     INFO(path.string());
-    const bool schema_rejects = glc::schema_violation(YAML::LoadFile(path.string()), schema)
-                                    .has_value();
+    const bool schema_rejects =
+        glc::schema_violation(YAML::LoadFile(path.string()), schema).has_value();
     CHECK(schema_rejects == (kBeyondSchema.count(name) == 0));
     rejected += schema_rejects;
   }

@@ -5,10 +5,15 @@
 namespace glc {
 
 const std::vector<std::string>& known_backend_names() {
-  static const std::vector<std::string> names = {
-      "reference",    "reference-phong", "reference-float", "reference-phong-float",
-      "osmesa",       "osmesa-softpipe", "egl",             "glsl-gouraud",
-      "glsl-phong"};
+  static const std::vector<std::string> names = {"reference",
+                                                 "reference-phong",
+                                                 "reference-float",
+                                                 "reference-phong-float",
+                                                 "osmesa",
+                                                 "osmesa-softpipe",
+                                                 "egl",
+                                                 "glsl-gouraud",
+                                                 "glsl-phong"};
   return names;
 }
 

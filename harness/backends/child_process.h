@@ -22,9 +22,9 @@ class TempDir {
 };
 
 struct ChildOutcome {
-  std::string start_error;        // set: the program could not be started
+  std::string start_error;         // set: the program could not be started
   std::optional<int> wait_status;  // waitpid's status; nullopt: killed at the deadline
-  std::string stderr_text;        // what the child wrote on stderr
+  std::string stderr_text;         // what the child wrote on stderr
 };
 
 // Starts `args[0]` with `args` and `env`, stdin from /dev/null, stdout and stderr into files in

@@ -26,15 +26,14 @@ struct EglLibrary {
   bool complete = false;
 
   EglLibrary() {
-    complete = library.bind("eglGetProcAddress", get_proc_address) &&
-               library.bind("eglGetPlatformDisplay", get_platform_display) &&
-               library.bind("eglInitialize", initialize) &&
-               library.bind("eglTerminate", terminate) && library.bind("eglBindAPI", bind_api) &&
-               library.bind("eglChooseConfig", choose_config) &&
-               library.bind("eglCreateContext", create_context) &&
-               library.bind("eglDestroyContext", destroy_context) &&
-               library.bind("eglMakeCurrent", make_current) &&
-               library.bind("eglGetError", get_error);
+    complete =
+        library.bind("eglGetProcAddress", get_proc_address) &&
+        library.bind("eglGetPlatformDisplay", get_platform_display) &&
+        library.bind("eglInitialize", initialize) && library.bind("eglTerminate", terminate) &&
+        library.bind("eglBindAPI", bind_api) && library.bind("eglChooseConfig", choose_config) &&
+        library.bind("eglCreateContext", create_context) &&
+        library.bind("eglDestroyContext", destroy_context) &&
+        library.bind("eglMakeCurrent", make_current) && library.bind("eglGetError", get_error);
   }
 };
 
@@ -43,7 +42,9 @@ const EglLibrary& egl() {
   return lib;
 }
 
-void* egl_proc(const char* name) { return reinterpret_cast<void*>(egl().get_proc_address(name)); }
+void* egl_proc(const char* name) {
+  return reinterpret_cast<void*>(egl().get_proc_address(name));
+}
 
 std::string egl_failure(const char* call) {
   char buf[96];
@@ -70,8 +71,8 @@ class EglContext final : public GlContext {
 std::optional<EGLDisplay> open_display(std::optional<int> index, std::string& why) {
   const EglLibrary& lib = egl();
   if (!index) {
-    EGLDisplay d = lib.get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY,
-                                            nullptr);
+    EGLDisplay d =
+        lib.get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     if (d == EGL_NO_DISPLAY) why = egl_failure("eglGetPlatformDisplay(SURFACELESS_MESA)");
     return d == EGL_NO_DISPLAY ? std::nullopt : std::optional<EGLDisplay>(d);
   }
@@ -83,8 +84,8 @@ std::optional<EGLDisplay> open_display(std::optional<int> index, std::string& wh
   }
   EGLint count = 0;
   std::vector<EGLDeviceEXT> devices(16);
-  if (!query_devices(static_cast<EGLint>(devices.size()), devices.data(), &count) ||
-      *index < 0 || *index >= count) {
+  if (!query_devices(static_cast<EGLint>(devices.size()), devices.data(), &count) || *index < 0 ||
+      *index >= count) {
     why = "no EGL device " + std::to_string(*index) + " (this machine has " +
           std::to_string(count) + ")";
     return std::nullopt;
@@ -111,10 +112,10 @@ ContextOrFailure create_egl_context(std::optional<int> device) {
     return context_failure(Kind::not_supported, egl_failure("eglBindAPI(EGL_OPENGL_API)"));
   // No surface type (an FBO is drawn into) and 8 alpha bits asked for explicitly: otherwise a
   // 10-10-10-2 config sorts first (MESA_NOTES.md).
-  const EGLint config_attribs[] = {EGL_SURFACE_TYPE, 0,        EGL_RED_SIZE,   8,
-                                   EGL_GREEN_SIZE,   8,        EGL_BLUE_SIZE,  8,
-                                   EGL_ALPHA_SIZE,   8,        EGL_RENDERABLE_TYPE,
-                                   EGL_OPENGL_BIT,   EGL_NONE};
+  const EGLint config_attribs[] = {EGL_SURFACE_TYPE, 0, EGL_RED_SIZE,        8,
+                                   EGL_GREEN_SIZE,   8, EGL_BLUE_SIZE,       8,
+                                   EGL_ALPHA_SIZE,   8, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
+                                   EGL_NONE};
   EGLConfig config = nullptr;
   EGLint configs = 0;
   if (!lib.choose_config(*display, config_attribs, &config, 1, &configs) || configs == 0)

@@ -10,8 +10,12 @@ std::string gl_string(const GlApi& gl, GLenum name) {
 
 }  // namespace
 
-std::string GlContext::renderer() const { return gl_string(gl_, GL_RENDERER); }
-std::string GlContext::version() const { return gl_string(gl_, GL_VERSION); }
+std::string GlContext::renderer() const {
+  return gl_string(gl_, GL_RENDERER);
+}
+std::string GlContext::version() const {
+  return gl_string(gl_, GL_VERSION);
+}
 
 std::optional<RenderFailure> GlContext::load_entry_points(GlProcLoader loader) {
   const std::string missing = load_gl_api(loader, gl_);

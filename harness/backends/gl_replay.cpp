@@ -13,12 +13,18 @@ namespace {
 
 GLenum gl_primitive(Primitive p) {
   switch (p) {
-    case Primitive::triangles: return GL_TRIANGLES;
-    case Primitive::triangle_strip: return GL_TRIANGLE_STRIP;
-    case Primitive::triangle_fan: return GL_TRIANGLE_FAN;
-    case Primitive::quads: return GL_QUADS;
-    case Primitive::quad_strip: return GL_QUAD_STRIP;
-    case Primitive::polygon: return GL_POLYGON;
+    case Primitive::triangles:
+      return GL_TRIANGLES;
+    case Primitive::triangle_strip:
+      return GL_TRIANGLE_STRIP;
+    case Primitive::triangle_fan:
+      return GL_TRIANGLE_FAN;
+    case Primitive::quads:
+      return GL_QUADS;
+    case Primitive::quad_strip:
+      return GL_QUAD_STRIP;
+    case Primitive::polygon:
+      return GL_POLYGON;
   }
   return GL_TRIANGLES;
 }

@@ -21,20 +21,28 @@ std::array<float, 16> to_float(const glm::dmat4& m) {
 
 GLenum gl_face(Face face) {
   switch (face) {
-    case Face::front: return GL_FRONT;
-    case Face::back: return GL_BACK;
-    case Face::front_and_back: return GL_FRONT_AND_BACK;
+    case Face::front:
+      return GL_FRONT;
+    case Face::back:
+      return GL_BACK;
+    case Face::front_and_back:
+      return GL_FRONT_AND_BACK;
   }
   return GL_FRONT_AND_BACK;
 }
 
 GLenum gl_color_material_mode(ColorMaterialMode mode) {
   switch (mode) {
-    case ColorMaterialMode::emission: return GL_EMISSION;
-    case ColorMaterialMode::ambient: return GL_AMBIENT;
-    case ColorMaterialMode::diffuse: return GL_DIFFUSE;
-    case ColorMaterialMode::specular: return GL_SPECULAR;
-    case ColorMaterialMode::ambient_and_diffuse: return GL_AMBIENT_AND_DIFFUSE;
+    case ColorMaterialMode::emission:
+      return GL_EMISSION;
+    case ColorMaterialMode::ambient:
+      return GL_AMBIENT;
+    case ColorMaterialMode::diffuse:
+      return GL_DIFFUSE;
+    case ColorMaterialMode::specular:
+      return GL_SPECULAR;
+    case ColorMaterialMode::ambient_and_diffuse:
+      return GL_AMBIENT_AND_DIFFUSE;
   }
   return GL_AMBIENT_AND_DIFFUSE;
 }

@@ -28,8 +28,7 @@ class GlslBackend final : public Backend {
     std::string error;
     const std::optional<ShaderPair> sources = source_(error);
     if (!sources) return failed_render({Kind::other, error});
-    ContextOrFailure c =
-        create_osmesa_context(GalliumDriver::llvmpipe, scene.width, scene.height);
+    ContextOrFailure c = create_osmesa_context(GalliumDriver::llvmpipe, scene.width, scene.height);
     if (c.failure) return failed_render(*c.failure);
     const GlApi& gl = c.context->gl();
     const ProgramOrFailure program = build_program(gl, *sources);
@@ -76,8 +75,7 @@ std::unique_ptr<Backend> make_user_glsl_backend(const std::string& vertex_path,
     }
     return ShaderPair{vertex_path, *vertex, fragment_path, *fragment};
   };
-  return std::make_unique<GlslBackend>("glsl:" + vertex_path + "," + fragment_path, source,
-                                       false);
+  return std::make_unique<GlslBackend>("glsl:" + vertex_path + "," + fragment_path, source, false);
 }
 
 std::optional<std::pair<std::string, std::string>> parse_user_glsl_name(const std::string& name) {

@@ -16,15 +16,22 @@ void set_int(const GlApi& gl, GLuint program, const char* name, int value) {
 }
 
 // The encodings ff_lighting.glsl documents.
-int face_code(Face face) { return face == Face::front ? 0 : face == Face::back ? 1 : 2; }
+int face_code(Face face) {
+  return face == Face::front ? 0 : face == Face::back ? 1 : 2;
+}
 
 int mode_code(ColorMaterialMode mode) {
   switch (mode) {
-    case ColorMaterialMode::emission: return 0;
-    case ColorMaterialMode::ambient: return 1;
-    case ColorMaterialMode::diffuse: return 2;
-    case ColorMaterialMode::specular: return 3;
-    case ColorMaterialMode::ambient_and_diffuse: return 4;
+    case ColorMaterialMode::emission:
+      return 0;
+    case ColorMaterialMode::ambient:
+      return 1;
+    case ColorMaterialMode::diffuse:
+      return 2;
+    case ColorMaterialMode::specular:
+      return 3;
+    case ColorMaterialMode::ambient_and_diffuse:
+      return 4;
   }
   return 4;
 }

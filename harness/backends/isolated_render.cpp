@@ -20,22 +20,21 @@ namespace {
 namespace fs = std::filesystem;
 using Kind = RenderFailure::Kind;
 
-std::vector<std::string> child_arguments(const std::string& case_path,
-                                         const std::string& backend,
+std::vector<std::string> child_arguments(const std::string& case_path, const std::string& backend,
                                          const IsolationOptions& options, const TempDir& dir) {
-  std::vector<std::string> args = {options.program.empty() ? default_worker_program()
-                                                           : options.program,
-                                   "render",
-                                   case_path,
-                                   "--backend",
-                                   backend,
-                                   "-o",
-                                   dir.path() + "/image.rgba",
-                                   "--worker",
-                                   "--info",
-                                   dir.path() + "/info.txt",
-                                   "--address-space-mib",
-                                   std::to_string(options.address_space_mib)};
+  std::vector<std::string> args = {
+      options.program.empty() ? default_worker_program() : options.program,
+      "render",
+      case_path,
+      "--backend",
+      backend,
+      "-o",
+      dir.path() + "/image.rgba",
+      "--worker",
+      "--info",
+      dir.path() + "/info.txt",
+      "--address-space-mib",
+      std::to_string(options.address_space_mib)};
   if (options.egl_device) {
     args.push_back("--egl-device");
     args.push_back(std::to_string(*options.egl_device));
@@ -62,12 +61,13 @@ RenderResult failure(Kind kind, std::string message) {
 
 // What the child left: its info file and image for a normal exit, its stderr otherwise.
 RenderResult collect(int status, const TempDir& dir, const std::string& child_stderr) {
-  if (WIFSIGNALED(status)) return failure(Kind::crash, with_stderr(signal_text(status), child_stderr));
+  if (WIFSIGNALED(status))
+    return failure(Kind::crash, with_stderr(signal_text(status), child_stderr));
   const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   std::optional<RenderResult> info = read_render_info(dir.path() + "/info.txt");
   if (!info)
-    return failure(Kind::other, with_stderr("the render exited with code " +
-                                                std::to_string(code) + " and left no result",
+    return failure(Kind::other, with_stderr("the render exited with code " + std::to_string(code) +
+                                                " and left no result",
                                             child_stderr));
   if (code == 0 && !info->failure) {
     try {
@@ -81,7 +81,9 @@ RenderResult collect(int status, const TempDir& dir, const std::string& child_st
   return *info;
 }
 
-bool starts_with(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
+bool starts_with(const std::string& s, const char* prefix) {
+  return s.rfind(prefix, 0) == 0;
+}
 
 }  // namespace
 
@@ -95,7 +97,9 @@ std::string default_worker_program() {
   return "/proc/self/exe";
 }
 
-bool needs_isolation(const std::string& backend) { return !is_reference_backend(backend); }
+bool needs_isolation(const std::string& backend) {
+  return !is_reference_backend(backend);
+}
 
 std::vector<std::string> child_environment(const std::string& backend,
                                            std::optional<int> egl_device) {
@@ -119,9 +123,9 @@ RenderResult render_isolated(const std::string& case_path, const std::string& ba
   const TempDir dir("glconform-render");
   if (dir.path().empty()) return failure(Kind::other, "cannot make a temporary directory");
   const auto start = std::chrono::steady_clock::now();
-  const ChildOutcome child =
-      run_child(child_arguments(case_path, backend, options, dir),
-                child_environment(backend, options.egl_device), dir.path(), options.timeout_seconds);
+  const ChildOutcome child = run_child(child_arguments(case_path, backend, options, dir),
+                                       child_environment(backend, options.egl_device), dir.path(),
+                                       options.timeout_seconds);
   if (!child.start_error.empty()) return failure(Kind::other, child.start_error);
   if (!child.wait_status)
     return failure(Kind::timeout,

@@ -21,9 +21,9 @@
 namespace glc {
 
 struct IsolationOptions {
-  double timeout_seconds = 30;       // then the child is killed (SIGKILL): Kind::timeout
-  long address_space_mib = 4096;     // the child's RLIMIT_AS
-  std::optional<int> egl_device;     // egl only: --egl-device N
+  double timeout_seconds = 30;    // then the child is killed (SIGKILL): Kind::timeout
+  long address_space_mib = 4096;  // the child's RLIMIT_AS
+  std::optional<int> egl_device;  // egl only: --egl-device N
   // The child program: empty means glconform-worker beside this executable (which starts
   // without OpenImageIO), else this executable itself. Tests pass their own.
   std::string program;

@@ -61,12 +61,14 @@ void require_uniform(const Image& image, std::array<int, 4> expected) {
       for (int c = 0; c < 4; ++c) wrong += image.pixel(x, y)[c] != expected[c];
   const std::uint8_t* p = image.pixel(image.width / 2, image.height / 2);
   INFO("expected (" << expected[0] << ", " << expected[1] << ", " << expected[2] << ", "
-                    << expected[3] << "), centre pixel (" << int(p[0]) << ", " << int(p[1])
-                    << ", " << int(p[2]) << ", " << int(p[3]) << ")");
+                    << expected[3] << "), centre pixel (" << int(p[0]) << ", " << int(p[1]) << ", "
+                    << int(p[2]) << ", " << int(p[3]) << ")");
   CHECK(wrong == 0);
 }
 
-int to_byte(double c) { return static_cast<int>(std::lround(std::clamp(c, 0.0, 1.0) * 255)); }
+int to_byte(double c) {
+  return static_cast<int>(std::lround(std::clamp(c, 0.0, 1.0) * 255));
+}
 
 TEST_CASE("a quad lit at 54.7 degrees has the closed-form diffuse colour on every backend") {
   // Spec 2.14.1 with one directional light: c = a_cm a_cs + (n . VP) d_cm d_cl, here

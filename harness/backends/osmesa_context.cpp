@@ -75,12 +75,18 @@ ContextOrFailure create_osmesa_context(GalliumDriver driver, int width, int heig
   choose_driver_for_process(driver);
   // GL 2.1 compatibility: llvmpipe answers 4.5 compat and softpipe 3.3 compat, both with every
   // 2.1 entry point (MESA_NOTES.md); asking for more than softpipe has returns NULL.
-  const int attribs[] = {OSMESA_FORMAT,        OSMESA_RGBA,
-                         OSMESA_DEPTH_BITS,    24,
-                         OSMESA_STENCIL_BITS,  8,
-                         OSMESA_PROFILE,       OSMESA_COMPAT_PROFILE,
-                         OSMESA_CONTEXT_MAJOR_VERSION, 2,
-                         OSMESA_CONTEXT_MINOR_VERSION, 1,
+  const int attribs[] = {OSMESA_FORMAT,
+                         OSMESA_RGBA,
+                         OSMESA_DEPTH_BITS,
+                         24,
+                         OSMESA_STENCIL_BITS,
+                         8,
+                         OSMESA_PROFILE,
+                         OSMESA_COMPAT_PROFILE,
+                         OSMESA_CONTEXT_MAJOR_VERSION,
+                         2,
+                         OSMESA_CONTEXT_MINOR_VERSION,
+                         1,
                          0};
   OSMesaContext raw = lib.create_context_attribs(attribs, nullptr);
   if (raw == nullptr)

@@ -62,10 +62,11 @@ class ReferenceBackend : public Backend {
 
 }  // namespace
 
-bool is_reference_backend(const std::string& name) { return find_variant(name) != nullptr; }
+bool is_reference_backend(const std::string& name) {
+  return find_variant(name) != nullptr;
+}
 
-std::unique_ptr<Backend> make_reference_backend(const std::string& name,
-                                                CoverageProfile profile) {
+std::unique_ptr<Backend> make_reference_backend(const std::string& name, CoverageProfile profile) {
   const ReferenceVariant* variant = find_variant(name);
   if (!variant) return nullptr;
   return std::make_unique<ReferenceBackend>(*variant, profile);

@@ -60,9 +60,8 @@ void write_render_info(const std::string& path, const RenderResult& result) {
 std::optional<RenderResult> read_render_info(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::string status, renderer, version, seconds, marker;
-  if (!std::getline(in, status) || !std::getline(in, renderer) ||
-      !std::getline(in, version) || !std::getline(in, seconds) || !std::getline(in, marker) ||
-      marker != "message")
+  if (!std::getline(in, status) || !std::getline(in, renderer) || !std::getline(in, version) ||
+      !std::getline(in, seconds) || !std::getline(in, marker) || marker != "message")
     return std::nullopt;
   const auto status_value = value_of(status, "status");
   const auto renderer_value = value_of(renderer, "renderer");

@@ -43,12 +43,16 @@ struct VertexRule {
 
 VertexRule rule_for(Primitive p) {
   switch (p) {
-    case Primitive::triangles: return {3, 3};
-    case Primitive::quads: return {4, 4};
-    case Primitive::quad_strip: return {4, 2};
+    case Primitive::triangles:
+      return {3, 3};
+    case Primitive::quads:
+      return {4, 4};
+    case Primitive::quad_strip:
+      return {4, 2};
     case Primitive::triangle_strip:
     case Primitive::triangle_fan:
-    case Primitive::polygon: return {3, 1};
+    case Primitive::polygon:
+      return {3, 1};
   }
   return {3, 1};
 }
@@ -59,9 +63,9 @@ void warn_unused_vertices(const YAML::Node& vertices, Primitive p, const DrawCon
   const Location l = location_of(vertices);
   const std::string head = std::to_string(n) + " vertices for " + primitive_name(p);
   if (n < rule.minimum) {
-    c.warnings.push_back({c.file, l.line, l.column,
-                          head + " draw nothing (it needs at least " +
-                              std::to_string(rule.minimum) + ")"});
+    c.warnings.push_back(
+        {c.file, l.line, l.column,
+         head + " draw nothing (it needs at least " + std::to_string(rule.minimum) + ")"});
     return;
   }
   const int unused = (n - rule.minimum) % rule.group;

@@ -14,9 +14,9 @@ namespace glc {
 
 struct DrawContext {
   const std::string& file;
-  glm::dmat4 view{1.0};            // the modelview before the draw's own transform
+  glm::dmat4 view{1.0};  // the modelview before the draw's own transform
   glm::dmat4 projection{1.0};
-  FixedFunctionState state;        // the case-level state the draw may override
+  FixedFunctionState state;  // the case-level state the draw may override
   std::vector<CaseWarning>& warnings;
 };
 

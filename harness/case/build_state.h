@@ -6,8 +6,8 @@
 
 #include <string>
 
-#include <glm/glm.hpp>
 #include <yaml-cpp/yaml.h>
+#include <glm/glm.hpp>
 
 #include "reference_impl/state.h"
 

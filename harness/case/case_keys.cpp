@@ -51,12 +51,18 @@ Spec scalar(Kind kind, std::string doc, Range range = {}) {
 Spec number(std::string doc, Range range = {}) {
   return scalar(Kind::number, std::move(doc), std::move(range));
 }
-Spec positive(std::string doc) { return number(std::move(doc), above(0)); }
+Spec positive(std::string doc) {
+  return number(std::move(doc), above(0));
+}
 Spec integer(std::string doc, Range range) {
   return scalar(Kind::integer, std::move(doc), std::move(range));
 }
-Spec flag(std::string doc) { return scalar(Kind::boolean, std::move(doc)); }
-Spec text(std::string doc) { return scalar(Kind::string, std::move(doc)); }
+Spec flag(std::string doc) {
+  return scalar(Kind::boolean, std::move(doc));
+}
+Spec text(std::string doc) {
+  return scalar(Kind::string, std::move(doc));
+}
 Spec backend(std::string doc) {
   Spec s = text(std::move(doc));
   s.backend_name = true;
@@ -74,7 +80,9 @@ Spec numbers(std::string doc, int min_length, int max_length, Spec element = num
   s.max_length = max_length;
   return s;
 }
-Spec numbers(std::string doc, int length) { return numbers(std::move(doc), length, length); }
+Spec numbers(std::string doc, int length) {
+  return numbers(std::move(doc), length, length);
+}
 Spec list_of(std::string doc, Spec item, int min_items = 0) {
   Spec s = scalar(Kind::list, std::move(doc));
   s.element = {std::move(item)};
@@ -102,10 +110,16 @@ Spec labelled(Spec s, std::string label) {
   return s;
 }
 
-Field opt(std::string name, Spec spec) { return {std::move(name), std::move(spec), false}; }
-Field req(std::string name, Spec spec) { return {std::move(name), std::move(spec), true}; }
+Field opt(std::string name, Spec spec) {
+  return {std::move(name), std::move(spec), false};
+}
+Field req(std::string name, Spec spec) {
+  return {std::move(name), std::move(spec), true};
+}
 
-Spec rgba(std::string doc) { return numbers(std::move(doc) + " (r, g, b, a)", 4); }
+Spec rgba(std::string doc) {
+  return numbers(std::move(doc) + " (r, g, b, a)", 4);
+}
 Spec matrix16(std::string doc) {
   return numbers(std::move(doc) + ": 16 numbers, column-major, as glLoadMatrix takes them", 16);
 }
@@ -123,9 +137,7 @@ Spec transform_list() {
 
 Spec projection() {
   const auto plane = [](const char* doc) { return number(doc); };
-  const auto depth = [](const char* doc) {
-    return number(doc, above(0, "GL_INVALID_VALUE"));
-  };
+  const auto depth = [](const char* doc) { return number(doc, above(0, "GL_INVALID_VALUE")); };
   return one_of(
       "the projection matrix; exactly one form (GL's default is the identity)",
       {opt("perspective",
@@ -138,22 +150,21 @@ Spec projection() {
                            {req("left", plane("left")), req("right", plane("right")),
                             req("bottom", plane("bottom")), req("top", plane("top")),
                             req("near", plane("near")), req("far", plane("far"))})),
-       opt("frustum",
-           object("glFrustum(left, right, bottom, top, near, far)",
-                  {req("left", plane("left")), req("right", plane("right")),
-                   req("bottom", plane("bottom")), req("top", plane("top")),
-                   req("near", depth("near, > 0")), req("far", depth("far, > 0"))})),
+       opt("frustum", object("glFrustum(left, right, bottom, top, near, far)",
+                             {req("left", plane("left")), req("right", plane("right")),
+                              req("bottom", plane("bottom")), req("top", plane("top")),
+                              req("near", depth("near, > 0")), req("far", depth("far, > 0"))})),
        opt("matrix", matrix16("glLoadMatrix"))});
 }
 
 Spec view() {
-  Spec mapping = one_of(
-      "gluLookAt or a matrix",
-      {opt("look_at", object("gluLookAt(eye, center, up)",
-                             {req("eye", numbers("eye position", 3)),
-                              req("center", numbers("point looked at", 3)),
-                              opt("up", numbers("up direction; default [0, 1, 0]", 3))})),
-       opt("matrix", matrix16("glLoadMatrix"))});
+  Spec mapping =
+      one_of("gluLookAt or a matrix",
+             {opt("look_at", object("gluLookAt(eye, center, up)",
+                                    {req("eye", numbers("eye position", 3)),
+                                     req("center", numbers("point looked at", 3)),
+                                     opt("up", numbers("up direction; default [0, 1, 0]", 3))})),
+              opt("matrix", matrix16("glLoadMatrix"))});
   return either("the modelview current when lights are specified; default identity",
                 std::move(mapping), transform_list());
 }
@@ -164,7 +175,7 @@ Spec light() {
       "one light source (glLight)",
       {req("index",
            labelled(integer("0..7: GL_LIGHT0..GL_LIGHT7", between(0, 7, "GL_INVALID_ENUM")),
-                             "light index")),
+                    "light index")),
        opt("ambient", rgba("GL_AMBIENT; default [0, 0, 0, 1]")),
        opt("diffuse", rgba("GL_DIFFUSE; default [1, 1, 1, 1] for light 0, else [0, 0, 0, 1]")),
        opt("specular", rgba("GL_SPECULAR; default [1, 1, 1, 1] for light 0, else [0, 0, 0, 1]")),
@@ -172,8 +183,7 @@ Spec light() {
        opt("spot_direction", numbers("GL_SPOT_DIRECTION (x, y, z)", 3)),
        opt("spot_exponent",
            number("GL_SPOT_EXPONENT, [0, 128]", between(0, 128, "GL_INVALID_VALUE"))),
-       opt("spot_cutoff", number("GL_SPOT_CUTOFF, [0, 90] or 180",
-                                 spot_cutoff_range())),
+       opt("spot_cutoff", number("GL_SPOT_CUTOFF, [0, 90] or 180", spot_cutoff_range())),
        opt("constant_attenuation", number("GL_CONSTANT_ATTENUATION, >= 0", attenuation)),
        opt("linear_attenuation", number("GL_LINEAR_ATTENUATION, >= 0", attenuation)),
        opt("quadratic_attenuation", number("GL_QUADRATIC_ATTENUATION, >= 0", attenuation)),
@@ -187,8 +197,7 @@ std::vector<Field> material_face_fields() {
           opt("diffuse", rgba("GL_DIFFUSE; default [0.8, 0.8, 0.8, 1]")),
           opt("specular", rgba("GL_SPECULAR; default [0, 0, 0, 1]")),
           opt("emission", rgba("GL_EMISSION; default [0, 0, 0, 1]")),
-          opt("shininess",
-              number("GL_SHININESS, [0, 128]", between(0, 128, "GL_INVALID_VALUE")))};
+          opt("shininess", number("GL_SHININESS, [0, 128]", between(0, 128, "GL_INVALID_VALUE")))};
 }
 
 Spec material() {
@@ -211,19 +220,18 @@ std::vector<Field> state_fields() {
                                               {"single_color", "separate_specular_color"}))})),
       opt("lights", list_of("the enabled lights; lights not listed are disabled", light())),
       opt("material", material()),
-      opt("enable", list_of("capabilities glEnable turns on; everything else is off",
-                            choice("a capability", {"lighting", "depth_test", "normalize",
-                                                    "rescale_normal", "cull_face",
-                                                    "color_material"}))),
+      opt("enable",
+          list_of("capabilities glEnable turns on; everything else is off",
+                  choice("a capability", {"lighting", "depth_test", "normalize", "rescale_normal",
+                                          "cull_face", "color_material"}))),
       opt("shade_model", choice("glShadeModel; default smooth", {"smooth", "flat"})),
       opt("front_face", choice("glFrontFace; default ccw", {"ccw", "cw"})),
       opt("cull_face", choice("glCullFace; default back", faces)),
-      opt("color_material",
-          object("glColorMaterial (takes effect with enable: [color_material])",
-                 {opt("face", choice("default front_and_back", faces)),
-                  opt("mode", choice("default ambient_and_diffuse",
-                                     {"emission", "ambient", "diffuse", "specular",
-                                      "ambient_and_diffuse"}))})),
+      opt("color_material", object("glColorMaterial (takes effect with enable: [color_material])",
+                                   {opt("face", choice("default front_and_back", faces)),
+                                    opt("mode", choice("default ambient_and_diffuse",
+                                                       {"emission", "ambient", "diffuse",
+                                                        "specular", "ambient_and_diffuse"}))})),
       opt("specular_model",
           choice("half_vector (GL) or reflection ((r . v)^s; reference backends only)",
                  {"half_vector", "reflection"})),
@@ -252,25 +260,24 @@ Spec mesh() {
                             opt("rings", divisions("around z; default 32", 3)),
                             opt("primitive", choice("default quad_strip (one per ring)",
                                                     {"quad_strip", "triangles"}))})),
-       opt("grid", object("an n x n tessellated square in z = 0, normal +z",
-                          {opt("n", divisions("cells per side; default 16", 1)),
-                           opt("size", positive("edge length; default 2")),
-                           opt("primitive",
-                               choice("default triangles", {"triangles", "quads"}))}))});
+       opt("grid",
+           object("an n x n tessellated square in z = 0, normal +z",
+                  {opt("n", divisions("cells per side; default 16", 1)),
+                   opt("size", positive("edge length; default 2")),
+                   opt("primitive", choice("default triangles", {"triangles", "quads"}))}))});
 }
 
 Spec draw() {
   std::vector<Field> fields = {
       opt("mesh", mesh()),
       opt("primitive", choice("glBegin mode of `vertices`; default triangles",
-                              {"triangles", "triangle_strip", "triangle_fan", "quads",
-                               "quad_strip", "polygon"})),
+                              {"triangles", "triangle_strip", "triangle_fan", "quads", "quad_strip",
+                               "polygon"})),
       opt("vertices",
           list_of("glVertex calls; normal and color carry over as GL's current values",
-                  object("one vertex",
-                         {req("position", numbers("glVertex (x, y, z[, w])", 3, 4)),
-                          opt("normal", numbers("glNormal (x, y, z)", 3)),
-                          opt("color", rgba("glColor"))}),
+                  object("one vertex", {req("position", numbers("glVertex (x, y, z[, w])", 3, 4)),
+                                        opt("normal", numbers("glNormal (x, y, z)", 3)),
+                                        opt("color", rgba("glColor"))}),
                   1)),
       opt("transform", transform_list()),
       opt("color", rgba("the current colour at glBegin; default [1, 1, 1, 1]")),

@@ -45,20 +45,17 @@ const std::map<std::string, SpecularModel>& specular_model_names() {
 
 const std::map<std::string, Primitive>& primitive_names() {
   static const std::map<std::string, Primitive> names = {
-      {"triangles", Primitive::triangles},   {"triangle_strip", Primitive::triangle_strip},
+      {"triangles", Primitive::triangles},       {"triangle_strip", Primitive::triangle_strip},
       {"triangle_fan", Primitive::triangle_fan}, {"quads", Primitive::quads},
-      {"quad_strip", Primitive::quad_strip}, {"polygon", Primitive::polygon}};
+      {"quad_strip", Primitive::quad_strip},     {"polygon", Primitive::polygon}};
   return names;
 }
 
 const std::map<std::string, bool Enables::*>& capability_names() {
   static const std::map<std::string, bool Enables::*> names = {
-      {"lighting", &Enables::lighting},
-      {"depth_test", &Enables::depth_test},
-      {"normalize", &Enables::normalize},
-      {"rescale_normal", &Enables::rescale_normal},
-      {"cull_face", &Enables::cull_face},
-      {"color_material", &Enables::color_material}};
+      {"lighting", &Enables::lighting},   {"depth_test", &Enables::depth_test},
+      {"normalize", &Enables::normalize}, {"rescale_normal", &Enables::rescale_normal},
+      {"cull_face", &Enables::cull_face}, {"color_material", &Enables::color_material}};
   return names;
 }
 

@@ -87,25 +87,29 @@ Json object_schema(const Spec& spec) {
 Json schema_of(const Spec& spec) {
   switch (spec.kind) {
     case Kind::number:
-    case Kind::integer: return number_schema(spec);
+    case Kind::integer:
+      return number_schema(spec);
     case Kind::boolean: {
       Json j = Json::object();
       j.set("type", Json::string("boolean"));
       return with_description(std::move(j), spec);
     }
-    case Kind::string: return string_schema(spec);
+    case Kind::string:
+      return string_schema(spec);
     case Kind::enumeration: {
       Json j = Json::object();
       j.set("enum", strings(spec.values));
       return with_description(std::move(j), spec);
     }
     case Kind::vector:
-    case Kind::list: return array_schema(spec);
-    case Kind::object: return object_schema(spec);
+    case Kind::list:
+      return array_schema(spec);
+    case Kind::object:
+      return object_schema(spec);
     case Kind::shape: {
       Json j = Json::object();
-      j.set("oneOf", Json::array().push(schema_of(spec.element[0])).push(
-                         schema_of(spec.element[1])));
+      j.set("oneOf",
+            Json::array().push(schema_of(spec.element[0])).push(schema_of(spec.element[1])));
       return with_description(std::move(j), spec);
     }
   }

@@ -5,7 +5,9 @@
 
 namespace glc {
 
-Json Json::object() { return Json{}; }
+Json Json::object() {
+  return Json{};
+}
 
 Json Json::array() {
   Json j;
@@ -48,9 +50,11 @@ std::string Json::dump(int indent) const {
   const std::string inner(indent + 2, ' ');
   const std::string outer(indent, ' ');
   switch (type_) {
-    case Type::string: return json_string(text_);
+    case Type::string:
+      return json_string(text_);
     case Type::number:
-    case Type::boolean: return text_;
+    case Type::boolean:
+      return text_;
     case Type::array: {
       if (items_.empty()) return "[]";
       std::string out = "[\n";

@@ -17,7 +17,7 @@ class Json {
   static Json boolean(bool b);
 
   Json& set(const std::string& key, Json value);  // object: append a member
-  Json& push(Json value);                          // array: append an item
+  Json& push(Json value);                         // array: append an item
   const std::vector<std::pair<std::string, Json>>& members() const { return members_; }
 
   std::string dump(int indent = 0) const;

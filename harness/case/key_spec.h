@@ -35,8 +35,8 @@ struct Spec {
   std::vector<std::string> values;  // enumeration
   // vector and list: [element]; shape: [the mapping form, the list form]
   std::vector<Spec> element;
-  int min_length = 0;  // vector: fewest numbers; list: fewest items
-  int max_length = 0;  // vector: most numbers; list: 0 = unbounded
+  int min_length = 0;                       // vector: fewest numbers; list: fewest items
+  int max_length = 0;                       // vector: most numbers; list: 0 = unbounded
   std::vector<Field> fields;                // object
   std::vector<std::string> exactly_one_of;  // object: exactly one of these keys must be given
   bool backend_name = false;  // string: must name a backend (backend.h or glsl:VERT,FRAG)

@@ -3,8 +3,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include <catch2/catch.hpp>
 #include <unistd.h>
+#include <catch2/catch.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "harness/case/load_case.h"
@@ -13,8 +13,8 @@ namespace {
 
 // Writes `text` to a temporary case file and loads it.
 glc::LoadedCase load_text(const std::string& text, const std::string& file = "inline.yaml") {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                     ("glc_case_test." + std::to_string(getpid()));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("glc_case_test." + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   const std::filesystem::path path = dir / file;
   std::ofstream(path) << text;
@@ -87,8 +87,8 @@ lights:
   - {index: 1, position: [0, 0, 1, 1], space: eye}
 )") + kTriangle);
   const glc::Draw& d = c.scene.draws[0];
-  const glm::dmat4 view = glm::lookAt(glm::dvec3{0, 0, 5}, glm::dvec3{0, 0, 0},
-                                      glm::dvec3{0, 1, 0});
+  const glm::dmat4 view =
+      glm::lookAt(glm::dvec3{0, 0, 5}, glm::dvec3{0, 0, 0}, glm::dvec3{0, 1, 0});
   CHECK(d.modelview == view);
   CHECK(d.state.lights[0].eye_from_specification == view);
   CHECK(d.state.lights[0].eye_position() == glm::dvec4{0, 0, -4, 1});
@@ -238,8 +238,8 @@ draws:
 }
 
 TEST_CASE("the name is the path under the cases root; tags start with the folder") {
-  const std::filesystem::path root = std::filesystem::temp_directory_path() /
-                                      ("glc_case_root." + std::to_string(getpid()));
+  const std::filesystem::path root =
+      std::filesystem::temp_directory_path() / ("glc_case_root." + std::to_string(getpid()));
   std::filesystem::create_directories(root / "spot");
   const std::filesystem::path path = root / "spot" / "edge.yaml";
   std::ofstream(path) << "tags: [cone, spot]\n" << kTriangle;

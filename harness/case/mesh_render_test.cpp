@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include <catch2/catch.hpp>
 #include <unistd.h>
+#include <catch2/catch.hpp>
 
 #include "harness/case/load_case.h"
 #include "reference_impl/render.h"
@@ -21,17 +21,21 @@ std::string mesh_case(const std::string& mesh, const std::string& culled, int an
          "lights: [{index: 0, position: [0, 0, 1, 0]}]\n"
          "material: {ambient: [0, 0, 0, 1], diffuse: [1, 1, 1, 1]}\n"
          "enable: [lighting, depth_test, cull_face]\n"
-         "cull_face: " + culled + "\n"
+         "cull_face: " +
+         culled +
+         "\n"
          "draws:\n"
-         "  - mesh: " + mesh + "\n"
-         "    transform: [{rotate: {angle: " + std::to_string(angle) + ", axis: [1, 1, 0]}}]\n";
+         "  - mesh: " +
+         mesh +
+         "\n"
+         "    transform: [{rotate: {angle: " +
+         std::to_string(angle) + ", axis: [1, 1, 0]}}]\n";
 }
 
 // The red channel at GL window pixel (x, y).
 int red_at(const std::string& text, int x = 16, int y = 16) {
-  const std::filesystem::path path =
-      std::filesystem::temp_directory_path() /
-      ("glc_mesh_render_test." + std::to_string(getpid()) + ".yaml");
+  const std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                     ("glc_mesh_render_test." + std::to_string(getpid()) + ".yaml");
   std::ofstream(path) << text;
   const glc::Image image = glc::render(glc::load_case(path.string()).scene);
   return image.pixel(x, y)[0];

@@ -75,9 +75,9 @@ std::vector<MeshPart> cube_mesh(double size, Primitive primitive) {
     glm::dvec3 normal, u, v;  // u x v = normal, so (-u-v, u-v, u+v, -u+v) is counter-clockwise
   };
   const FaceFrame faces[] = {
-      {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}},  {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
-      {{0, 1, 0}, {0, 0, 1}, {1, 0, 0}},  {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}},
-      {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},  {{0, 0, -1}, {0, 1, 0}, {1, 0, 0}},
+      {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
+      {{0, 1, 0}, {0, 0, 1}, {1, 0, 0}}, {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}},
+      {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}}, {{0, 0, -1}, {0, 1, 0}, {1, 0, 0}},
   };
   const double h = size / 2;
   MeshPart part{primitive, {}};
@@ -86,8 +86,7 @@ std::vector<MeshPart> cube_mesh(double size, Primitive primitive) {
     const auto corner = [&](double su, double sv) {
       return vertex(c + h * (su * f.u + sv * f.v), f.normal);
     };
-    add_quad(part.vertices, primitive, corner(-1, -1), corner(1, -1), corner(1, 1),
-             corner(-1, 1));
+    add_quad(part.vertices, primitive, corner(-1, -1), corner(1, -1), corner(1, 1), corner(-1, 1));
   }
   return {part};
 }

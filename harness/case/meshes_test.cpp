@@ -38,12 +38,15 @@ std::vector<Triangle> triangles_of(const glc::MeshPart& part) {
         out.push_back({&v[i], &v[i + 3], &v[i + 2]});
       }
       break;
-    default: FAIL("primitive not used by meshes");
+    default:
+      FAIL("primitive not used by meshes");
   }
   return out;
 }
 
-glm::dvec3 xyz(const glc::Vertex& v) { return glm::dvec3(v.position); }
+glm::dvec3 xyz(const glc::Vertex& v) {
+  return glm::dvec3(v.position);
+}
 
 // Counts triangles with area whose geometric normal disagrees with the mean vertex normal,
 // and non-degenerate ones; every vertex normal must be unit length.

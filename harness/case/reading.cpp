@@ -6,8 +6,12 @@
 
 namespace glc {
 
-double number_of(const YAML::Node& node) { return resolve_scalar(node).number; }
-bool boolean_of(const YAML::Node& node) { return resolve_scalar(node).boolean; }
+double number_of(const YAML::Node& node) {
+  return resolve_scalar(node).number;
+}
+bool boolean_of(const YAML::Node& node) {
+  return resolve_scalar(node).boolean;
+}
 
 glm::dvec3 vec3_of(const YAML::Node& node) {
   return {number_of(node[0]), number_of(node[1]), number_of(node[2])};

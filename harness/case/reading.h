@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include <glm/glm.hpp>
 #include <yaml-cpp/yaml.h>
+#include <glm/glm.hpp>
 
 #include "reference_impl/state.h"
 
@@ -14,7 +14,7 @@ namespace glc {
 double number_of(const YAML::Node& node);
 bool boolean_of(const YAML::Node& node);
 glm::dvec3 vec3_of(const YAML::Node& node);
-glm::dvec4 vec4_of(const YAML::Node& node);  // 3 numbers get w = 1, as glVertex3 does
+glm::dvec4 vec4_of(const YAML::Node& node);    // 3 numbers get w = 1, as glVertex3 does
 glm::dmat4 matrix_of(const YAML::Node& node);  // 16 numbers, column-major
 
 // node[key] read with `read` when present, else `fallback`.

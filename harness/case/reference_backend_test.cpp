@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include <catch2/catch.hpp>
 #include <unistd.h>
+#include <catch2/catch.hpp>
 
 #include "harness/backends/backend.h"
 #include "harness/backends/reference_backend.h"
@@ -78,7 +78,9 @@ TEST_CASE("each reference backend renders what glc::render gives for its options
 
 TEST_CASE("the reference variants differ where they should") {
   const glc::Scene scene = specular_sphere();
-  const auto image = [&](const char* name) { return *glc::make_backend(name)->render(scene).image; };
+  const auto image = [&](const char* name) {
+    return *glc::make_backend(name)->render(scene).image;
+  };
   // A 12 x 6 sphere is coarse: Gouraud and Phong highlights differ by far more than rounding.
   CHECK(max_difference(image("reference"), image("reference-phong")) > 16);
   // Single precision changes at most a few LSB.

@@ -13,7 +13,7 @@ enum class ScalarType { null, boolean, number, not_finite, string };
 
 struct ScalarValue {
   ScalarType type = ScalarType::string;
-  double number = 0;     // number and not_finite
+  double number = 0;      // number and not_finite
   bool integral = false;  // number with no fractional part (JSON Schema's "integer")
   bool boolean = false;
 };

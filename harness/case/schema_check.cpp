@@ -17,11 +17,16 @@ std::string json_type_of(const YAML::Node& n) {
   if (n.IsSequence()) return "array";
   const ScalarValue v = resolve_scalar(n);
   switch (v.type) {
-    case ScalarType::null: return "null";
-    case ScalarType::boolean: return "boolean";
-    case ScalarType::number: return v.integral ? "integer" : "number";
-    case ScalarType::not_finite: return "number";  // as JSON Schema validators take .nan, .inf
-    case ScalarType::string: return "string";
+    case ScalarType::null:
+      return "null";
+    case ScalarType::boolean:
+      return "boolean";
+    case ScalarType::number:
+      return v.integral ? "integer" : "number";
+    case ScalarType::not_finite:
+      return "number";  // as JSON Schema validators take .nan, .inf
+    case ScalarType::string:
+      return "string";
   }
   return "string";
 }
@@ -41,7 +46,9 @@ bool equal_scalars(const YAML::Node& a, const YAML::Node& b) {
   return a.Scalar() == b.Scalar();
 }
 
-double num(const YAML::Node& n) { return resolve_scalar(n).number; }
+double num(const YAML::Node& n) {
+  return resolve_scalar(n).number;
+}
 
 Violation check_number(const YAML::Node& doc, const std::string& key, const YAML::Node& limit,
                        const std::string& where) {
@@ -59,8 +66,8 @@ Violation check_number(const YAML::Node& doc, const std::string& key, const YAML
 Violation check_object(const YAML::Node& doc, const YAML::Node& schema, const std::string& where) {
   if (!doc.IsMap()) return std::nullopt;
   const YAML::Node properties = schema["properties"];
-  const bool closed = schema["additionalProperties"] &&
-                      schema["additionalProperties"].Scalar() == "false";
+  const bool closed =
+      schema["additionalProperties"] && schema["additionalProperties"].Scalar() == "false";
   for (const auto& entry : doc) {
     const std::string key = entry.first.Scalar();
     if (properties && properties[key]) {
@@ -96,9 +103,9 @@ int count_valid(const YAML::Node& doc, const YAML::Node& alternatives, const std
 
 Violation check_keyword(const YAML::Node& doc, const std::string& key, const YAML::Node& value,
                         const std::string& where) {
-  static const std::set<std::string> annotations = {"$schema", "title", "description",
-                                                    "properties", "additionalProperties",
-                                                    "required", "items", "minItems", "maxItems"};
+  static const std::set<std::string> annotations = {
+      "$schema",  "title", "description", "properties", "additionalProperties",
+      "required", "items", "minItems",    "maxItems"};
   if (annotations.count(key)) return std::nullopt;
   if (key == "type")
     return has_type(doc, value.Scalar())
@@ -119,8 +126,7 @@ Violation check_keyword(const YAML::Node& doc, const std::string& key, const YAM
                ? Violation{}
                : where + ": does not match " + value.Scalar();
   if (key == "oneOf")
-    return count_valid(doc, value, where) == 1 ? Violation{}
-                                                : where + ": not exactly one of oneOf";
+    return count_valid(doc, value, where) == 1 ? Violation{} : where + ": not exactly one of oneOf";
   if (key == "anyOf")
     return count_valid(doc, value, where) >= 1 ? Violation{} : where + ": none of anyOf";
   return where + ": schema keyword '" + key + "' is not understood by this checker";
@@ -128,16 +134,14 @@ Violation check_keyword(const YAML::Node& doc, const std::string& key, const YAM
 
 Violation check(const YAML::Node& doc, const YAML::Node& schema, const std::string& where) {
   for (const auto& entry : schema)
-    if (Violation v = check_keyword(doc, entry.first.Scalar(), entry.second, where))
-      return v;
+    if (Violation v = check_keyword(doc, entry.first.Scalar(), entry.second, where)) return v;
   if (Violation v = check_object(doc, schema, where)) return v;
   return check_array(doc, schema, where);
 }
 
 }  // namespace
 
-std::optional<std::string> schema_violation(const YAML::Node& document,
-                                            const YAML::Node& schema) {
+std::optional<std::string> schema_violation(const YAML::Node& document, const YAML::Node& schema) {
   return check(document, schema, "");
 }
 

@@ -12,8 +12,8 @@ struct Planes {
 };
 
 Planes planes_of(const YAML::Node& n) {
-  return {number_of(n["left"]),   number_of(n["right"]), number_of(n["bottom"]),
-          number_of(n["top"]),    number_of(n["near"]),  number_of(n["far"])};
+  return {number_of(n["left"]), number_of(n["right"]), number_of(n["bottom"]),
+          number_of(n["top"]),  number_of(n["near"]),  number_of(n["far"])};
 }
 
 // glOrtho and glFrustum raise INVALID_VALUE when l = r, b = t or n = f (section 2.11.2).

@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include <glm/glm.hpp>
 #include <yaml-cpp/yaml.h>
+#include <glm/glm.hpp>
 
 namespace glc {
 

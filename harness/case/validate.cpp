@@ -88,8 +88,8 @@ void check_string(const YAML::Node& node, const Spec& spec, const Context& c) {
 
 void check_enumeration(const YAML::Node& node, const Spec& spec, const Context& c) {
   if (!node.IsScalar())
-    fail_at(c, node, c.label + " must be a name, got " + describe_node(node) +
-                         suggestion("", spec.values));
+    fail_at(c, node,
+            c.label + " must be a name, got " + describe_node(node) + suggestion("", spec.values));
   const std::string& value = node.Scalar();
   if (std::find(spec.values.begin(), spec.values.end(), value) == spec.values.end())
     fail_at(c, node,
@@ -104,12 +104,11 @@ std::string count_text(int min_length, int max_length) {
 void check_vector(const YAML::Node& node, const Spec& spec, const Context& c) {
   const std::string count = count_text(spec.min_length, spec.max_length);
   if (!node.IsSequence())
-    fail_at(c, node, c.label + " must be a list of " + count + " numbers, got " +
-                         describe_node(node));
+    fail_at(c, node,
+            c.label + " must be a list of " + count + " numbers, got " + describe_node(node));
   const int size = static_cast<int>(node.size());
   if (size < spec.min_length || size > spec.max_length)
-    fail_at(c, node,
-            c.label + " must have " + count + " numbers, got " + std::to_string(size));
+    fail_at(c, node, c.label + " must have " + count + " numbers, got " + std::to_string(size));
   for (int i = 0; i < size; ++i) {
     const Spec& element = spec.element.front();
     const std::string label =
@@ -159,8 +158,8 @@ void check_exactly_one(const YAML::Node& node, const Spec& spec, const Context& 
     }
     const Location l = location_of(entry.first);
     throw CaseError(c.file, l.line, l.column,
-                    c.label + " has both '" + first + "' and '" + key +
-                        "'; give exactly one of " + joined(group));
+                    c.label + " has both '" + first + "' and '" + key + "'; give exactly one of " +
+                        joined(group));
   }
   if (first.empty()) fail_at(c, node, c.label + " needs one of " + joined(group));
 }
@@ -195,14 +194,22 @@ void check_shape(const YAML::Node& node, const Spec& spec, const Context& c) {
 void check(const YAML::Node& node, const Spec& spec, const Context& c) {
   switch (spec.kind) {
     case Kind::number:
-    case Kind::integer: return check_number(node, spec, c);
-    case Kind::boolean: return check_boolean(node, c);
-    case Kind::string: return check_string(node, spec, c);
-    case Kind::enumeration: return check_enumeration(node, spec, c);
-    case Kind::vector: return check_vector(node, spec, c);
-    case Kind::list: return check_list(node, spec, c);
-    case Kind::object: return check_object(node, spec, c);
-    case Kind::shape: return check_shape(node, spec, c);
+    case Kind::integer:
+      return check_number(node, spec, c);
+    case Kind::boolean:
+      return check_boolean(node, c);
+    case Kind::string:
+      return check_string(node, spec, c);
+    case Kind::enumeration:
+      return check_enumeration(node, spec, c);
+    case Kind::vector:
+      return check_vector(node, spec, c);
+    case Kind::list:
+      return check_list(node, spec, c);
+    case Kind::object:
+      return check_object(node, spec, c);
+    case Kind::shape:
+      return check_shape(node, spec, c);
   }
 }
 

@@ -33,22 +33,32 @@ std::string file_stem(const RenderVariant& v) {
 
 const char* kind_name(RenderFailure::Kind k) {
   switch (k) {
-    case RenderFailure::Kind::not_supported: return "not supported";
-    case RenderFailure::Kind::gl_error: return "GL error";
-    case RenderFailure::Kind::compile_error: return "compile error";
-    case RenderFailure::Kind::crash: return "crash";
-    case RenderFailure::Kind::timeout: return "timeout";
-    case RenderFailure::Kind::other: return "error";
+    case RenderFailure::Kind::not_supported:
+      return "not supported";
+    case RenderFailure::Kind::gl_error:
+      return "GL error";
+    case RenderFailure::Kind::compile_error:
+      return "compile error";
+    case RenderFailure::Kind::crash:
+      return "crash";
+    case RenderFailure::Kind::timeout:
+      return "timeout";
+    case RenderFailure::Kind::other:
+      return "error";
   }
   return "error";
 }
 
 Status failure_status(RenderFailure::Kind k) {
   switch (k) {
-    case RenderFailure::Kind::not_supported: return Status::not_supported;
-    case RenderFailure::Kind::crash: return Status::crash;
-    case RenderFailure::Kind::timeout: return Status::timeout;
-    default: return Status::fail;
+    case RenderFailure::Kind::not_supported:
+      return Status::not_supported;
+    case RenderFailure::Kind::crash:
+      return Status::crash;
+    case RenderFailure::Kind::timeout:
+      return Status::timeout;
+    default:
+      return Status::fail;
   }
 }
 
@@ -56,8 +66,8 @@ Rendered render_and_save(const LoadedCase& c, const RenderVariant& v, const fs::
   Rendered r{render_variant(c, v), {}};
   r.info = {v.label(), r.result.renderer, r.result.version, r.result.seconds, {}, {}};
   if (r.result.failure) {
-    r.info.failure = std::string(kind_name(r.result.failure->kind)) + ": " +
-                     r.result.failure->message;
+    r.info.failure =
+        std::string(kind_name(r.result.failure->kind)) + ": " + r.result.failure->message;
     return r;
   }
   const fs::path rel = fs::path("images") / c.name / (file_stem(v) + ".png");
@@ -77,7 +87,8 @@ void judge_failed_render(ComparisonRecord& rec, const Rendered& e, const Rendere
     if (!side->result.failure) continue;
     const Status s = failure_status(side->result.failure->kind);
     if (rec.message.empty() || severity(s) > severity(rec.status)) rec.status = s;
-    rec.message += (rec.message.empty() ? "" : "; ") + side->info.variant + " " + side->info.failure;
+    rec.message +=
+        (rec.message.empty() ? "" : "; ") + side->info.variant + " " + side->info.failure;
   }
 }
 
@@ -130,7 +141,8 @@ void judge_images(ComparisonRecord& rec, const PlannedComparison& p, const Image
   }
   rec.compared = true;
   rec.stats = result.stats;
-  rec.stats.coverage_mismatch = count_coverage_mismatch(expected, actual, clear_rgba8(loaded.scene));
+  rec.stats.coverage_mismatch =
+      count_coverage_mismatch(expected, actual, clear_rgba8(loaded.scene));
   rec.status = result.verdict == Verdict::fail ? Status::fail : Status::pass;
   rec.message = stats_text(result.stats, p.tolerance);
   try {

@@ -65,10 +65,14 @@ std::string parse(const Args& args, DiffOptions& o) {
 
 int exit_code(Verdict v) {
   switch (v) {
-    case Verdict::pass: return kPass;
-    case Verdict::warn: return kWarn;
-    case Verdict::fail: return kFail;
-    case Verdict::size_mismatch: return kSizeMismatch;
+    case Verdict::pass:
+      return kPass;
+    case Verdict::warn:
+      return kWarn;
+    case Verdict::fail:
+      return kFail;
+    case Verdict::size_mismatch:
+      return kSizeMismatch;
   }
   return kFail;
 }

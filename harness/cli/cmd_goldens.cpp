@@ -66,10 +66,14 @@ std::vector<GoldenCheck> check_all(const GoldenOptions& o) {
 
 const char* state_word(GoldenState s) {
   switch (s) {
-    case GoldenState::same: return "same";
-    case GoldenState::differs: return "DIFFERS";
-    case GoldenState::missing: return "MISSING";
-    case GoldenState::unreadable: return "UNREADABLE";
+    case GoldenState::same:
+      return "same";
+    case GoldenState::differs:
+      return "DIFFERS";
+    case GoldenState::missing:
+      return "MISSING";
+    case GoldenState::unreadable:
+      return "UNREADABLE";
   }
   return "?";
 }
@@ -82,9 +86,8 @@ int report_check(const std::vector<GoldenCheck>& checks) {
     std::printf("%s %s (%s, case %s): %s\n", state_word(c.state), c.target.path.c_str(),
                 c.target.backend.c_str(), c.target.case_name.c_str(), c.detail.c_str());
   }
-  std::printf("%zu goldens: %zu match exactly, %d do not%s\n", checks.size(),
-              checks.size() - bad, bad,
-              bad ? "; after review, `glconform goldens --update` rewrites them" : "");
+  std::printf("%zu goldens: %zu match exactly, %d do not%s\n", checks.size(), checks.size() - bad,
+              bad, bad ? "; after review, `glconform goldens --update` rewrites them" : "");
   return bad ? 1 : 0;
 }
 

@@ -49,7 +49,8 @@ int cmd_run(const Args& args) {
     return 2;
   }
   for (const PlannedCase& c : plan)
-    for (const CaseWarning& w : c.loaded.warnings) std::fprintf(stderr, "%s\n", w.to_string().c_str());
+    for (const CaseWarning& w : c.loaded.warnings)
+      std::fprintf(stderr, "%s\n", w.to_string().c_str());
   // An empty shard is normal in a CI matrix wider than a filtered suite; an empty selection
   // otherwise is a mistake in the paths or the filter.
   if (plan.empty() && options.selection.shard_count == 1) {

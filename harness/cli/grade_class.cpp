@@ -9,8 +9,8 @@
 #include <stdexcept>
 #include <thread>
 
-#include "harness/cli/render_variant.h"
 #include "harness/cli/grade_text.h"
+#include "harness/cli/render_variant.h"
 #include "harness/cli/runner.h"
 
 namespace glc {
@@ -32,9 +32,8 @@ bool same_folder(const fs::path& a, const fs::path& b) {
   return fs::exists(b, ec) && fs::equivalent(a, b, ec);
 }
 
-void write_student_report(const StudentGrade& g, const Rubric& rubric,
-                          const GradeOptions& options, const std::string& started,
-                          double seconds) {
+void write_student_report(const StudentGrade& g, const Rubric& rubric, const GradeOptions& options,
+                          const std::string& started, double seconds) {
   RunReport report;
   report.out_dir = (fs::path(options.out_dir) / g.student).string();
   report.command = options.command + "  # " + rubric.title + ", student " + g.student + ": " +
@@ -68,8 +67,7 @@ StudentGrade grade_or_error(const Rubric& rubric, const std::vector<RenderResult
 }  // namespace
 
 std::vector<Submission> find_submissions(const std::string& dir, const std::string& out_dir) {
-  if (!fs::is_directory(dir))
-    throw std::invalid_argument(dir + ": no such folder of submissions");
+  if (!fs::is_directory(dir)) throw std::invalid_argument(dir + ": no such folder of submissions");
   std::vector<Submission> found;
   for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
     const std::string name = e.path().filename().string();
@@ -88,9 +86,9 @@ std::vector<RenderResult> render_expected(const Rubric& rubric) {
   for (const RubricItem& item : rubric.items) {
     RenderResult r = render_variant(item.loaded, RenderVariant{item.expected, false});
     if (!r.image)
-      throw std::runtime_error("the expected image of " + item.loaded.name + " (" +
-                               item.expected + ") cannot be rendered: " +
-                               (r.failure ? r.failure->message : "no image"));
+      throw std::runtime_error(
+          "the expected image of " + item.loaded.name + " (" + item.expected +
+          ") cannot be rendered: " + (r.failure ? r.failure->message : "no image"));
     images.push_back(std::move(r));
   }
   return images;

@@ -30,9 +30,8 @@ std::string class_csv(const Rubric& rubric, const std::vector<StudentGrade>& gra
   header.push_back("note");
   std::string text = row(header);
   for (const StudentGrade& g : grades) {
-    std::vector<std::string> fields = {g.student, points_text(g.points),
-                                       points_text(g.max_points), percent_text(g.percent()),
-                                       grade_status_name(g.status)};
+    std::vector<std::string> fields = {g.student, points_text(g.points), points_text(g.max_points),
+                                       percent_text(g.percent()), grade_status_name(g.status)};
     for (const ItemGrade& item : g.items) {
       fields.push_back(item.passed ? "pass" : "fail");
       fields.push_back(item.max_difference < 0 ? "" : std::to_string(item.max_difference));

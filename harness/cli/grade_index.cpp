@@ -17,14 +17,17 @@ constexpr const char* kCss =
     ".fail{background:#f8dada}.graded{color:#185c18}.compile_error,.missing,.timeout,.crash,"
     ".error{color:#a01010;font-weight:bold}.meta{color:#555;margin-bottom:1em}";
 
-std::string esc(const std::string& s) { return xml_escape(s); }
+std::string esc(const std::string& s) {
+  return xml_escape(s);
+}
 
 std::string header(const Rubric& rubric) {
   std::string out = "<tr><th>student</th><th>points</th><th>max</th><th>%</th><th>status</th>";
   for (const RubricItem& item : rubric.items)
-    out += "<th title=\"" + esc(item.loaded.name + ", " + item.expected + ", " +
-                                points_text(item.points) + " points") +
-           "\">" + esc(item.loaded.name) + "</th>";
+    out +=
+        "<th title=\"" +
+        esc(item.loaded.name + ", " + item.expected + ", " + points_text(item.points) + " points") +
+        "\">" + esc(item.loaded.name) + "</th>";
   return out + "<th>note</th></tr>\n";
 }
 

@@ -51,12 +51,18 @@ GradeOptions parse_grade_options(const Args& args) {
     } else {
       v = args[++i];
     }
-    if (a == "--rubric") o.rubric = v;
-    else if (a == "--out") o.out_dir = v;
-    else if (a == "-j" || a == "--jobs") o.jobs = static_cast<int>(parse_number(a, v, true));
-    else if (a == "--timeout") o.timeout_seconds = parse_number(a, v, false);
-    else if (a == "--cases-root") o.cases_root = v;
-    else throw std::invalid_argument("unknown option '" + a + "'");
+    if (a == "--rubric")
+      o.rubric = v;
+    else if (a == "--out")
+      o.out_dir = v;
+    else if (a == "-j" || a == "--jobs")
+      o.jobs = static_cast<int>(parse_number(a, v, true));
+    else if (a == "--timeout")
+      o.timeout_seconds = parse_number(a, v, false);
+    else if (a == "--cases-root")
+      o.cases_root = v;
+    else
+      throw std::invalid_argument("unknown option '" + a + "'");
   }
   if (positional.size() != 1)
     throw std::invalid_argument("expected one SUBMISSIONS folder, got " +

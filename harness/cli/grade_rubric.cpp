@@ -52,13 +52,12 @@ Spec object(std::vector<Field> fields) {
 // The rubric's vocabulary, checked by the case loader's validator (validate.h).
 const Spec& rubric_spec() {
   static const Spec spec = [] {
-    Spec item = object({field("case", Kind::string, "a case file"),
-                        field("folder", Kind::string, "every case under a folder"),
-                        backend_field(),
-                        ranged("threshold", Kind::integer, "LSB per channel", between(0, 255)),
-                        ranged("edge", Kind::integer, "edge excuse radius", between(0, 64)),
-                        ranged("points", Kind::number, "points for a pass", between(0, 1e6),
-                               true)});
+    Spec item =
+        object({field("case", Kind::string, "a case file"),
+                field("folder", Kind::string, "every case under a folder"), backend_field(),
+                ranged("threshold", Kind::integer, "LSB per channel", between(0, 255)),
+                ranged("edge", Kind::integer, "edge excuse radius", between(0, 64)),
+                ranged("points", Kind::number, "points for a pass", between(0, 1e6), true)});
     item.exactly_one_of = {"case", "folder"};
     Spec items;
     items.kind = Kind::list;
@@ -91,8 +90,8 @@ std::string shader_name(const std::string& file, const YAML::Node& node) {
   for (const fs::path& part : p)
     if (part == "..") fail_at(file, node, "a shader file must stay inside the submission folder");
   if (p.is_absolute() || p.empty())
-    fail_at(file, node, "a shader file is a path inside the submission folder, got '" +
-                            node.Scalar() + "'");
+    fail_at(file, node,
+            "a shader file is a path inside the submission folder, got '" + node.Scalar() + "'");
   return p.lexically_normal().string();
 }
 

@@ -22,7 +22,7 @@ struct RubricItem {
 struct Rubric {
   std::string path;
   std::string title;
-  std::string vertex_shader;    // file names inside each submission folder
+  std::string vertex_shader;  // file names inside each submission folder
   std::string fragment_shader;
   double timeout_seconds = 10;  // per render of a student's shaders
   std::vector<RubricItem> items;

@@ -27,18 +27,25 @@ std::string missing_files(const Rubric& rubric, const Submission& s) {
 
 GradeStatus status_of(Kind kind) {
   switch (kind) {
-    case Kind::compile_error: return GradeStatus::compile_error;
-    case Kind::timeout: return GradeStatus::timeout;
-    case Kind::crash: return GradeStatus::crash;
-    default: return GradeStatus::error;
+    case Kind::compile_error:
+      return GradeStatus::compile_error;
+    case Kind::timeout:
+      return GradeStatus::timeout;
+    case Kind::crash:
+      return GradeStatus::crash;
+    default:
+      return GradeStatus::error;
   }
 }
 
 Status record_status(Kind kind) {
   switch (kind) {
-    case Kind::timeout: return Status::timeout;
-    case Kind::crash: return Status::crash;
-    default: return Status::fail;
+    case Kind::timeout:
+      return Status::timeout;
+    case Kind::crash:
+      return Status::crash;
+    default:
+      return Status::fail;
   }
 }
 
@@ -64,7 +71,9 @@ class ItemJudge {
  public:
   ItemJudge(const RubricItem& item, const RenderResult& expected, const fs::path& report_dir,
             const std::string& actual_label)
-      : item_(item), expected_(expected), report_dir_(report_dir),
+      : item_(item),
+        expected_(expected),
+        report_dir_(report_dir),
         images_(fs::path("images") / item.loaded.name) {
     rec_.case_info = case_info_of(item.loaded);
     rec_.tolerance = item.tolerance;
@@ -109,8 +118,8 @@ class ItemJudge {
   // The points lead the record's line, so the report shows them on every row.
   std::pair<ItemGrade, ComparisonRecord> finish() {
     grade_.points = grade_.passed ? item_.points : 0;
-    rec_.message = points_text(grade_.points) + " of " + points_text(item_.points) +
-                   " points; " + rec_.message;
+    rec_.message = points_text(grade_.points) + " of " + points_text(item_.points) + " points; " +
+                   rec_.message;
     return {grade_, rec_};
   }
 
@@ -175,12 +184,18 @@ void set_status(StudentGrade& g, GradeStatus status, const std::string& note) {
 
 const char* grade_status_name(GradeStatus status) {
   switch (status) {
-    case GradeStatus::missing: return "missing";
-    case GradeStatus::compile_error: return "compile_error";
-    case GradeStatus::timeout: return "timeout";
-    case GradeStatus::crash: return "crash";
-    case GradeStatus::error: return "error";
-    case GradeStatus::graded: return "graded";
+    case GradeStatus::missing:
+      return "missing";
+    case GradeStatus::compile_error:
+      return "compile_error";
+    case GradeStatus::timeout:
+      return "timeout";
+    case GradeStatus::crash:
+      return "crash";
+    case GradeStatus::error:
+      return "error";
+    case GradeStatus::graded:
+      return "graded";
   }
   return "error";
 }

@@ -27,7 +27,7 @@ struct Submission {
 };
 
 struct ItemGrade {
-  bool passed = false;   // the comparer's verdict: pass, or differences all excused on edges
+  bool passed = false;  // the comparer's verdict: pass, or differences all excused on edges
   double points = 0;
   int max_difference = -1;  // LSB; -1 when no image was compared
 };

@@ -35,8 +35,7 @@ int render_worker(const RenderArgs& args, ImageWriter write_image) {
     if (result.failure) {
       std::fprintf(stderr, "%s: %s: %s\n", args.backend.c_str(),
                    failure_kind_name(result.failure->kind), result.failure->message.c_str());
-      return result.failure->kind == RenderFailure::Kind::not_supported ? kNotSupported
-                                                                        : kFailed;
+      return result.failure->kind == RenderFailure::Kind::not_supported ? kNotSupported : kFailed;
     }
     write_image(args.output, *result.image);
     return kOk;

@@ -19,8 +19,8 @@ namespace fs = std::filesystem;
 // rules, so coverage differences between drivers are not reported as lighting differences.
 const std::vector<Comparison>& default_comparisons() {
   static const std::vector<Comparison> list = {
-      {"reference", "osmesa"},          {"reference", "egl"},
-      {"reference", "glsl-gouraud"},    {"reference", "osmesa-softpipe"},
+      {"reference", "osmesa"},           {"reference", "egl"},
+      {"reference", "glsl-gouraud"},     {"reference", "osmesa-softpipe"},
       {"reference-phong", "glsl-phong"},
   };
   return list;
@@ -116,10 +116,14 @@ std::vector<PlannedComparison> plan_comparisons(const LoadedCase& loaded,
     if (!backends.empty() &&
         std::find(backends.begin(), backends.end(), c.actual) == backends.end())
       continue;
-    PlannedComparison p{variant_for(c.expected, c.actual), variant_for(c.actual, c.expected),
-                        {c.threshold, c.edge}, deviation_for(e, c.actual), {}};
+    PlannedComparison p{variant_for(c.expected, c.actual),
+                        variant_for(c.actual, c.expected),
+                        {c.threshold, c.edge},
+                        deviation_for(e, c.actual),
+                        {}};
     if (e.reference_only && !renders_reflection_specular(c.actual))
-      p.not_supported = c.actual + " cannot render specular_model: reflection (GL uses the "
+      p.not_supported = c.actual +
+                        " cannot render specular_model: reflection (GL uses the "
                         "half vector, spec 2.14.1)";
     out.push_back(std::move(p));
   }
@@ -132,8 +136,8 @@ std::vector<PlannedCase> plan_run(const RunSelection& s) {
   try {
     if (!s.filter.empty()) filter.emplace(s.filter, std::regex::ECMAScript);
   } catch (const std::regex_error& e) {
-    throw std::invalid_argument("--filter '" + s.filter + "' is not a regular expression: " +
-                                e.what());
+    throw std::invalid_argument("--filter '" + s.filter +
+                                "' is not a regular expression: " + e.what());
   }
   std::vector<PlannedCase> plan;
   for (const std::string& file : discover_case_files(s.paths)) {

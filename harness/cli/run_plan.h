@@ -28,7 +28,7 @@ struct PlannedComparison {
   RenderVariant actual;
   Tolerance tolerance;
   std::optional<KnownDeviation> deviation;  // the case's record for `actual`, if any
-  std::string not_supported;  // set: reported as not supported without rendering
+  std::string not_supported;                // set: reported as not supported without rendering
 };
 
 struct PlannedCase {
@@ -42,9 +42,9 @@ struct PlannedCase {
 struct RunSelection {
   std::vector<std::string> paths{"cases"};  // files or folders (searched for *.yaml)
   std::string cases_root = "cases";         // names are paths under it without .yaml
-  std::vector<std::string> backends;        // empty: all; else keep comparisons whose actual is listed
-  std::string filter;                       // ECMAScript regex searched in the case name
-  int shard_index = 1;                      // 1-based, as CI matrices count
+  std::vector<std::string> backends;  // empty: all; else keep comparisons whose actual is listed
+  std::string filter;                 // ECMAScript regex searched in the case name
+  int shard_index = 1;                // 1-based, as CI matrices count
   int shard_count = 1;
 };
 

@@ -37,7 +37,8 @@ std::string worst_status(const std::vector<ComparisonRecord>& records) {
 class Collector {
  public:
   Collector(const std::vector<PlannedCase>& plan, const RunnerOptions& options)
-      : options_(options), per_case_(plan.size()),
+      : options_(options),
+        per_case_(plan.size()),
         progress_(static_cast<int>(plan.size()), options.progress, options.terminal) {
     report_.out_dir = options.out_dir;
     report_.command = options.command;

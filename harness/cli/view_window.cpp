@@ -15,8 +15,9 @@ namespace glc {
 // so that they can never reach libOSMesa's gl* symbols (gl_api.h explains the hazard).
 #define GLC_VIEW_GL_FUNCTIONS(X)                                                            \
   X(glViewport)                                                                             \
-  X(glClearColor) X(glClear) X(glDisable) X(glWindowPos2i) X(glPixelStorei) X(glDrawPixels) \
-      X(glReadBuffer) X(glReadPixels)
+  X(glClearColor)                                                                           \
+  X(glClear) X(glDisable) X(glWindowPos2i) X(glPixelStorei) X(glDrawPixels) X(glReadBuffer) \
+      X(glReadPixels)
 
 struct ViewWindow::Gl {
 #define GLC_VIEW_GL_MEMBER(name) decltype(&::name) name = nullptr;

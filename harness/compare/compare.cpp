@@ -127,10 +127,14 @@ long count_coverage_mismatch(const Image& expected, const Image& actual,
 
 const char* verdict_name(Verdict verdict) {
   switch (verdict) {
-    case Verdict::pass: return "pass";
-    case Verdict::warn: return "warn";
-    case Verdict::fail: return "fail";
-    case Verdict::size_mismatch: return "size mismatch";
+    case Verdict::pass:
+      return "pass";
+    case Verdict::warn:
+      return "warn";
+    case Verdict::fail:
+      return "fail";
+    case Verdict::size_mismatch:
+      return "size mismatch";
   }
   return "?";
 }

@@ -27,12 +27,12 @@ struct PixelPair {
 
 struct CompareStats {
   int max_difference = 0;
-  PixelPair worst;     // the first pixel (in scan order) with max_difference
-  double mean = 0;     // mean absolute difference per channel over compared pixels
-  double rmse = 0;     // root mean square difference per channel over compared pixels
-  double psnr = 0;     // 20 log10(255 / rmse); infinite when the images are identical
-  long compared = 0;   // pixels outside the undefined mask
-  long undefined = 0;  // pixels excluded because the spec leaves them undefined
+  PixelPair worst;          // the first pixel (in scan order) with max_difference
+  double mean = 0;          // mean absolute difference per channel over compared pixels
+  double rmse = 0;          // root mean square difference per channel over compared pixels
+  double psnr = 0;          // 20 log10(255 / rmse); infinite when the images are identical
+  long compared = 0;        // pixels outside the undefined mask
+  long undefined = 0;       // pixels excluded because the spec leaves them undefined
   long over_threshold = 0;  // compared pixels with difference > threshold
   long edge_excused = 0;    // of those, excused by the position-deviation check
   long failing = 0;         // over_threshold - edge_excused
@@ -55,8 +55,8 @@ struct CompareResult {
   CompareStats stats;
   int width = 0;
   int height = 0;
-  std::vector<std::uint8_t> difference;  // per pixel, GL window order: largest channel difference
-  std::vector<std::uint8_t> error_mask;  // per pixel: 1 where the pixel fails
+  std::vector<std::uint8_t> difference;    // per pixel, GL window order: largest channel difference
+  std::vector<std::uint8_t> error_mask;    // per pixel: 1 where the pixel fails
   std::vector<std::uint8_t> excused_mask;  // per pixel: 1 where the edge check excused it
   std::vector<std::uint8_t> undefined_mask;  // per pixel: 1 where nothing was compared
 };

@@ -88,7 +88,7 @@ TEST_CASE("an edge shifted by one pixel is excused on edge pixels and reported")
 TEST_CASE("a pixel off the reference's edge mask is never excused") {
   Image e = half_white(8, 4, 4);
   Image a = e;
-  set(a, 1, 1, 0);  // inside the white half, far from the edge: a dark neighbour does not exist
+  set(a, 1, 1, 0);    // inside the white half, far from the edge: a dark neighbour does not exist
   set(a, 6, 1, 255);  // inside the black half, two columns from the edge mask
   const CompareResult r = compare(e, a, {1, 2});
   CHECK(r.stats.failing == 2);
@@ -153,8 +153,8 @@ TEST_CASE("the heatmap colours the largest difference red and dims matching pixe
 }  // namespace glc
 
 TEST_CASE("coverage mismatch counts pixels drawn in exactly one image", "[compare]") {
-  glc::Image a(4, 1), b(4, 1);  // all (0, 0, 0, 0): GL's default clear colour
-  a.pixel(0, 0)[3] = 255;       // drawn black in a only
+  glc::Image a(4, 1), b(4, 1);              // all (0, 0, 0, 0): GL's default clear colour
+  a.pixel(0, 0)[3] = 255;                   // drawn black in a only
   a.pixel(1, 0)[0] = b.pixel(1, 0)[0] = 9;  // drawn in both, shading differs: not coverage
   a.pixel(1, 0)[3] = b.pixel(1, 0)[3] = 255;
   b.pixel(2, 0)[1] = 1;  // drawn in b only

@@ -2,10 +2,10 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <unistd.h>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace glc {
 namespace {
@@ -15,8 +15,8 @@ namespace fs = std::filesystem;
 std::string temporary_beside(const std::string& path) {
   // Same directory, so the final rename is atomic; pid-tagged so parallel writers never share.
   const fs::path p(path);
-  return (p.parent_path() / ("." + p.filename().string() + "." + std::to_string(::getpid()) +
-                             ".tmp.png"))
+  return (p.parent_path() /
+          ("." + p.filename().string() + "." + std::to_string(::getpid()) + ".tmp.png"))
       .string();
 }
 

@@ -1,8 +1,8 @@
 #include "harness/image/png_io.h"
 
 #include <OpenImageIO/imageio.h>
-#include <catch2/catch.hpp>
 #include <unistd.h>
+#include <catch2/catch.hpp>
 
 #include <filesystem>
 
@@ -10,7 +10,8 @@ namespace {
 
 std::string temp_path(const char* name) {
   // Per process: ctest runs test cases in parallel processes.
-  return (std::filesystem::temp_directory_path() / (std::to_string(getpid()) + "." + name)).string();
+  return (std::filesystem::temp_directory_path() / (std::to_string(getpid()) + "." + name))
+      .string();
 }
 
 }  // namespace
@@ -32,8 +33,8 @@ TEST_CASE("PNG round trip keeps every byte, alpha unassociated", "[png]") {
 TEST_CASE("PNG files are top row first; Image is GL order (y up)", "[png]") {
   glc::Image image(1, 2);
   image.pixel(0, 0)[3] = image.pixel(0, 1)[3] = 255;  // opaque: no alpha handling involved
-  image.pixel(0, 0)[0] = 10;   // bottom row in GL
-  image.pixel(0, 1)[0] = 250;  // top row in GL
+  image.pixel(0, 0)[0] = 10;                          // bottom row in GL
+  image.pixel(0, 1)[0] = 250;                         // top row in GL
   const std::string path = temp_path("glc_png_order.png");
   glc::write_png(path, image);
   auto in = OIIO::ImageInput::open(path);

@@ -31,8 +31,8 @@ Image read_raw_image(const std::string& path) {
   std::string magic;
   int width = 0, height = 0;
   in >> magic >> width >> height;
-  if (magic != "GLCRGBA8" || width <= 0 || height <= 0 || width > kMaxSide ||
-      height > kMaxSide || in.get() != '\n')
+  if (magic != "GLCRGBA8" || width <= 0 || height <= 0 || width > kMaxSide || height > kMaxSide ||
+      in.get() != '\n')
     throw std::runtime_error(path + ": not a GLCRGBA8 image");
   Image image(width, height);
   in.read(reinterpret_cast<char*>(image.rgba8.data()),

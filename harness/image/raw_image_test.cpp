@@ -1,7 +1,7 @@
 #include "harness/image/raw_image.h"
 
-#include <catch2/catch.hpp>
 #include <unistd.h>
+#include <catch2/catch.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -10,7 +10,8 @@ namespace {
 
 std::string temp_path(const char* name) {
   // Per process: ctest runs test cases in parallel processes.
-  return (std::filesystem::temp_directory_path() / (std::to_string(getpid()) + "." + name)).string();
+  return (std::filesystem::temp_directory_path() / (std::to_string(getpid()) + "." + name))
+      .string();
 }
 
 }  // namespace

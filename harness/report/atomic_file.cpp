@@ -15,9 +15,9 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   const fs::path target(path);
   if (target.has_parent_path()) fs::create_directories(target.parent_path());
   // pid and a counter keep concurrent writers (processes or threads) off each other's files.
-  const fs::path tmp = target.parent_path() / ("." + target.filename().string() + "." +
-                                               std::to_string(::getpid()) + "." +
-                                               std::to_string(counter++) + ".tmp");
+  const fs::path tmp =
+      target.parent_path() / ("." + target.filename().string() + "." + std::to_string(::getpid()) +
+                              "." + std::to_string(counter++) + ".tmp");
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     out << content;

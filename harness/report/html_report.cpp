@@ -4,16 +4,18 @@
 #include <filesystem>
 #include <map>
 
-#include "harness/text/escape.h"
 #include "harness/report/html_assets.h"
 #include "harness/report/stats_text.h"
+#include "harness/text/escape.h"
 
 namespace glc {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string esc(const std::string& s) { return xml_escape(s); }
+std::string esc(const std::string& s) {
+  return xml_escape(s);
+}
 
 // A link from the page to the case file, relative so the report directory can be moved with
 // the checkout.
@@ -64,10 +66,10 @@ std::string row(const RunReport& report, const ComparisonRecord& r) {
                     "</a><span class=\"pair\">" + esc(r.pair()) + "</span></h2>";
   if (!r.case_info.description.empty()) out += "<div>" + esc(r.case_info.description) + "</div>";
   out += chips(r.case_info) + "<div class=\"stats\">" + esc(details(r)) + "</div>";
-  out += "<div class=\"images\">" +
-         figure(r.expected.image, "expected", "expected: " + r.expected.variant,
-                r.expected.failure) +
-         figure(r.actual.image, "actual", "actual: " + r.actual.variant, r.actual.failure);
+  out +=
+      "<div class=\"images\">" +
+      figure(r.expected.image, "expected", "expected: " + r.expected.variant, r.expected.failure) +
+      figure(r.actual.image, "actual", "actual: " + r.actual.variant, r.actual.failure);
   if (!r.heatmap.empty())
     out += figure(r.heatmap, "heatmap",
                   "heatmap: difference / " + std::to_string(r.stats.max_difference) +
@@ -126,7 +128,8 @@ std::vector<const ComparisonRecord*> failures_first(const RunReport& report) {
   std::vector<const ComparisonRecord*> order;
   for (const ComparisonRecord& r : report.records) order.push_back(&r);
   std::stable_sort(order.begin(), order.end(), [](const auto* a, const auto* b) {
-    if (severity(a->status) != severity(b->status)) return severity(a->status) > severity(b->status);
+    if (severity(a->status) != severity(b->status))
+      return severity(a->status) > severity(b->status);
     if (a->stats.max_difference != b->stats.max_difference)
       return a->stats.max_difference > b->stats.max_difference;
     if (a->case_info.name != b->case_info.name) return a->case_info.name < b->case_info.name;
@@ -142,16 +145,18 @@ std::string report_html(const RunReport& report) {
       "data:; style-src 'unsafe-inline'; script-src 'unsafe-inline'\">"
       "<title>glconform report</title><style>";
   out += kReportCss;
-  out += "</style></head><body data-report=\"loading\"><h1>glconform report</h1><div "
-         "class=\"meta\">started " +
-         esc(report.started_utc) + ", " + number_text(report.elapsed_seconds, 1) + " s, " +
-         std::to_string(report.cases_done) + " cases, " + std::to_string(report.records.size()) +
-         " comparisons<br><code>" + esc(report.command) +
-         "</code><br>Pixel positions are GL window coordinates: x right, y up from the bottom "
-         "row.</div>";
+  out +=
+      "</style></head><body data-report=\"loading\"><h1>glconform report</h1><div "
+      "class=\"meta\">started " +
+      esc(report.started_utc) + ", " + number_text(report.elapsed_seconds, 1) + " s, " +
+      std::to_string(report.cases_done) + " cases, " + std::to_string(report.records.size()) +
+      " comparisons<br><code>" + esc(report.command) +
+      "</code><br>Pixel positions are GL window coordinates: x right, y up from the bottom "
+      "row.</div>";
   out += banner(report) + summary_html(report);
-  out += "<div class=\"filters\"><button data-only=\"failing\">failures only</button><button "
-         "data-only=\"all\">all</button></div>\n";
+  out +=
+      "<div class=\"filters\"><button data-only=\"failing\">failures only</button><button "
+      "data-only=\"all\">all</button></div>\n";
   for (const ComparisonRecord* r : failures_first(report)) out += row(report, *r);
   out += "<div id=\"zoom\"><img alt=\"zoomed\"><div class=\"info\"></div></div><script>";
   out += kReportScript;

@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <map>
 
-#include "harness/text/escape.h"
 #include "harness/report/stats_text.h"
+#include "harness/text/escape.h"
 
 namespace glc {
 namespace {
@@ -53,10 +53,10 @@ std::string stats_json(const CompareStats& s) {
 
 std::string record_json(const ComparisonRecord& r) {
   const CaseInfo& c = r.case_info;
-  std::string out = "    {\"case\": " + json_string(c.name) + ", \"case_file\": " +
-                    json_string(c.path) + ", \"description\": " + json_string(c.description) +
-                    ", \"tags\": " + string_array(c.tags) +
-                    ", \"features\": " + string_array(c.features);
+  std::string out =
+      "    {\"case\": " + json_string(c.name) + ", \"case_file\": " + json_string(c.path) +
+      ", \"description\": " + json_string(c.description) + ", \"tags\": " + string_array(c.tags) +
+      ", \"features\": " + string_array(c.features);
   out += ",\n     \"status\": " + json_string(status_name(r.status)) +
          ", \"message\": " + json_string(r.message) +
          ", \"threshold\": " + std::to_string(r.tolerance.threshold) +

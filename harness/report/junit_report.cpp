@@ -3,8 +3,8 @@
 #include <filesystem>
 #include <map>
 
-#include "harness/text/escape.h"
 #include "harness/report/stats_text.h"
+#include "harness/text/escape.h"
 
 namespace glc {
 namespace {
@@ -21,13 +21,20 @@ void Tally::add(const ComparisonRecord& r) {
   seconds += r.expected.seconds + r.actual.seconds + r.compare_seconds;
   switch (r.status) {
     case Status::fail:
-    case Status::unexpected_pass: ++failures; break;
+    case Status::unexpected_pass:
+      ++failures;
+      break;
     case Status::crash:
-    case Status::timeout: ++errors; break;
+    case Status::timeout:
+      ++errors;
+      break;
     case Status::not_supported:
     case Status::skip:
-    case Status::expected_fail: ++skipped; break;
-    case Status::pass: break;
+    case Status::expected_fail:
+      ++skipped;
+      break;
+    case Status::pass:
+      break;
   }
 }
 
@@ -44,13 +51,15 @@ std::string element(const char* tag, const std::string& message, const std::stri
 
 std::string outcome(const ComparisonRecord& r) {
   switch (r.status) {
-    case Status::pass: return {};
+    case Status::pass:
+      return {};
     case Status::expected_fail:
       return element("skipped", "expected failure: " + r.deviation_reason, r.message);
     case Status::unexpected_pass:
       return element("failure", "unexpected pass of a known deviation: " + r.deviation_reason,
                      r.message);
-    case Status::fail: return element("failure", r.message, r.message);
+    case Status::fail:
+      return element("failure", r.message, r.message);
     case Status::timeout:
     case Status::crash:
       return element("error", std::string(status_name(r.status)) + ": " + r.message, r.message);
@@ -63,8 +72,8 @@ std::string outcome(const ComparisonRecord& r) {
 
 std::string system_out(const RunReport& report, const ComparisonRecord& r) {
   namespace fs = std::filesystem;
-  std::string text = "case file: " + r.case_info.path + "\nexpected: " + r.expected.variant +
-                     " (" + r.expected.renderer + ")\nactual: " + r.actual.variant + " (" +
+  std::string text = "case file: " + r.case_info.path + "\nexpected: " + r.expected.variant + " (" +
+                     r.expected.renderer + ")\nactual: " + r.actual.variant + " (" +
                      r.actual.renderer + ")\n";
   for (const std::string* image : {&r.heatmap, &r.actual.image, &r.expected.image})
     if (!image->empty())

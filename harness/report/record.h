@@ -34,7 +34,7 @@ struct ComparisonRecord {
   CaseInfo case_info;
   Tolerance tolerance;
   Status status = Status::skip;
-  std::string message;  // one line: statistics, the failure, or the deviation's reason
+  std::string message;    // one line: statistics, the failure, or the deviation's reason
   bool compared = false;  // false when a render failed or the sizes differ
   CompareStats stats;
   RenderInfo expected;

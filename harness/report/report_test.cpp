@@ -1,6 +1,5 @@
 #include <catch2/catch.hpp>
 
-#include "harness/text/escape.h"
 #include "harness/report/feature_labels.h"
 #include "harness/report/html_report.h"
 #include "harness/report/json_report.h"
@@ -8,6 +7,7 @@
 #include "harness/report/progress.h"
 #include "harness/report/stats_text.h"
 #include "harness/report/summary.h"
+#include "harness/text/escape.h"
 
 namespace glc {
 namespace {
@@ -23,7 +23,11 @@ ComparisonRecord record(const std::string& name, const std::string& actual, Stat
   r.status = status;
   r.compared = status == Status::pass || status == Status::fail;
   r.stats.max_difference = max_difference;
-  r.stats.worst = {3, 7, {10, 20, 30, 255}, {10, 20, static_cast<std::uint8_t>(30 + max_difference), 255}, max_difference};
+  r.stats.worst = {3,
+                   7,
+                   {10, 20, 30, 255},
+                   {10, 20, static_cast<std::uint8_t>(30 + max_difference), 255},
+                   max_difference};
   r.message = "message of " + name;
   if (r.compared) {
     r.heatmap = "images/" + name + "/heat.png";
@@ -135,7 +139,7 @@ TEST_CASE("the HTML page puts failures first and has every row") {
   const std::size_t rows = html.find("<section");
   CHECK(html.find("light/c", rows) < html.find("spot/b", rows));
   CHECK(html.find("spot/b", rows) < html.find("spot/a", rows));
-  CHECK_THAT(html, Catch::Contains("href=\"../"));  // case files linked relatively
+  CHECK_THAT(html, Catch::Contains("href=\"../"));   // case files linked relatively
   CHECK(html.find("http://") == std::string::npos);  // nothing fetched from a network
   CHECK(html.find("https://") == std::string::npos);
 }
@@ -147,8 +151,8 @@ TEST_CASE("feature labels carry the spec sections") {
   f.spot_lights = 0b100;
   f.flat = true;
   const auto labels = feature_labels(f);
-  CHECK(labels == std::vector<std::string>{"lighting 2.14.1", "lights 0,2", "spot 2.14.1",
-                                           "flat 2.14.7"});
+  CHECK(labels ==
+        std::vector<std::string>{"lighting 2.14.1", "lights 0,2", "spot 2.14.1", "flat 2.14.7"});
 }
 
 TEST_CASE("the progress line estimates the remaining time from the finished cases") {

@@ -41,8 +41,8 @@ std::string stats_text(const CompareStats& s, const Tolerance& t) {
                 "%ld excused on edges (+-%d px), %ld failing, %ld undefined excluded",
                 significant_text(s.mean).c_str(), significant_text(s.rmse).c_str(),
                 number_text(s.psnr, 2).c_str(), s.over_threshold, s.compared,
-                number_text(100 * s.over_threshold_share(), 2).c_str(), t.threshold,
-                s.edge_excused, t.edge, s.failing, s.undefined);
+                number_text(100 * s.over_threshold_share(), 2).c_str(), t.threshold, s.edge_excused,
+                t.edge, s.failing, s.undefined);
   return worst_pixel_text(s) + buf;
 }
 

@@ -26,7 +26,7 @@ int severity(Status status);
 bool fails_run(Status status);
 
 inline constexpr Status kAllStatuses[] = {
-    Status::pass,  Status::expected_fail, Status::unexpected_pass, Status::fail,
-    Status::timeout, Status::crash,       Status::not_supported,   Status::skip};
+    Status::pass,    Status::expected_fail, Status::unexpected_pass, Status::fail,
+    Status::timeout, Status::crash,         Status::not_supported,   Status::skip};
 
 }  // namespace glc

@@ -29,8 +29,8 @@ std::string summary_table(const RunReport& report) {
       row.worst = &r;
     width = std::max(width, r.pair().size());
   }
-  static const char* const kHeads[] = {"pass", "xfail", "xpass", "fail",
-                                       "timeout", "crash", "n/s", "skip"};
+  static const char* const kHeads[] = {"pass",    "xfail", "xpass", "fail",
+                                       "timeout", "crash", "n/s",   "skip"};
   std::string out;
   char buf[512];
   std::snprintf(buf, sizeof buf, "%-*s", static_cast<int>(width), "backend pair");

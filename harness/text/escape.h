@@ -7,6 +7,6 @@
 namespace glc {
 
 std::string json_string(std::string_view text);  // quoted, with JSON escapes
-std::string xml_escape(std::string_view text);    // & < > " ' and control characters; HTML too
+std::string xml_escape(std::string_view text);   // & < > " ' and control characters; HTML too
 
 }  // namespace glc

@@ -72,8 +72,8 @@ double median_seconds(const Draw& d, const Workload<Real>& w, int runs) {
   for (int r = 0; r < runs; ++r) {
     const auto start = std::chrono::steady_clock::now();
     sink = sink + light_all(setup, w);
-    seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-                          .count());
+    seconds.push_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   std::sort(seconds.begin(), seconds.end());
   return seconds[seconds.size() / 2];
@@ -98,11 +98,21 @@ TEST_CASE("lighting 1,000,000 vertices", "[bench]") {
   const DrawSetup<double> seven_disabled = make_draw_setup<double>(one_of_eight);
   const DrawSetup<float> one_f = make_draw_setup<float>(lit_draw(1));
   const DrawSetup<float> eight_f = make_draw_setup<float>(lit_draw(8));
-  BENCHMARK("double, 1 light") { return light_all(one, w); };
-  BENCHMARK("double, 1 light enabled of 8 configured") { return light_all(seven_disabled, w); };
-  BENCHMARK("double, 8 lights") { return light_all(eight, w); };
-  BENCHMARK("float, 1 light") { return light_all(one_f, wf); };
-  BENCHMARK("float, 8 lights") { return light_all(eight_f, wf); };
+  BENCHMARK("double, 1 light") {
+    return light_all(one, w);
+  };
+  BENCHMARK("double, 1 light enabled of 8 configured") {
+    return light_all(seven_disabled, w);
+  };
+  BENCHMARK("double, 8 lights") {
+    return light_all(eight, w);
+  };
+  BENCHMARK("float, 1 light") {
+    return light_all(one_f, wf);
+  };
+  BENCHMARK("float, 8 lights") {
+    return light_all(eight_f, wf);
+  };
 }
 
 }  // namespace
