@@ -13,23 +13,27 @@ namespace glc {
 
 // One table: the legacy GL 1.x calls the replay makes, the framebuffer-object calls it renders
 // through, and the GL 2.0 shader calls of the GLSL backends.
-#define GLC_GL_FUNCTIONS(X)                                                                        \
-  X(glGetError)                                                                                    \
-  X(glGetString) X(glEnable) X(glDisable) X(glViewport) X(glClearColor) X(glClearDepth) X(glClear) \
-      X(glDepthRange) X(glDepthFunc) X(glMatrixMode) X(glLoadMatrixf) X(glLightf) X(glLightfv)     \
-          X(glMaterialf) X(glMaterialfv) X(glLightModelfv) X(glLightModeli) X(glColorMaterial)     \
-              X(glShadeModel) X(glFrontFace) X(glCullFace) X(glBegin) X(glEnd) X(glColor4f)        \
-                  X(glNormal3f) X(glVertex4f) X(glFinish) X(glPixelStorei) X(glReadPixels)         \
-                      X(glGenFramebuffers) X(glBindFramebuffer) X(glDeleteFramebuffers)            \
-                          X(glGenRenderbuffers) X(glBindRenderbuffer) X(glDeleteRenderbuffers)     \
-                              X(glRenderbufferStorage) X(glFramebufferRenderbuffer)                \
-                                  X(glCheckFramebufferStatus) X(glCreateShader) X(glShaderSource)  \
-                                      X(glCompileShader) X(glGetShaderiv) X(glGetShaderInfoLog)    \
-                                          X(glDeleteShader) X(glCreateProgram) X(glAttachShader)   \
-                                              X(glLinkProgram) X(glGetProgramiv)                   \
-                                                  X(glGetProgramInfoLog) X(glUseProgram)           \
-                                                      X(glDeleteProgram) X(glGetUniformLocation)   \
-                                                          X(glUniform1i)
+// clang-format off
+#define GLC_GL_FUNCTIONS(X)                                                         \
+  X(glGetError) X(glGetString) X(glEnable)                                          \
+  X(glDisable) X(glViewport) X(glClearColor)                                        \
+  X(glClearDepth) X(glClear) X(glDepthRange)                                        \
+  X(glDepthFunc) X(glMatrixMode) X(glLoadMatrixf)                                   \
+  X(glLightf) X(glLightfv) X(glMaterialf)                                           \
+  X(glMaterialfv) X(glLightModelfv) X(glLightModeli)                                \
+  X(glColorMaterial) X(glShadeModel) X(glFrontFace)                                 \
+  X(glCullFace) X(glBegin) X(glEnd)                                                 \
+  X(glColor4f) X(glNormal3f) X(glVertex4f)                                          \
+  X(glFinish) X(glPixelStorei) X(glReadPixels)                                      \
+  X(glGenFramebuffers) X(glBindFramebuffer) X(glDeleteFramebuffers)                 \
+  X(glGenRenderbuffers) X(glBindRenderbuffer) X(glDeleteRenderbuffers)              \
+  X(glRenderbufferStorage) X(glFramebufferRenderbuffer) X(glCheckFramebufferStatus) \
+  X(glCreateShader) X(glShaderSource) X(glCompileShader)                            \
+  X(glGetShaderiv) X(glGetShaderInfoLog) X(glDeleteShader)                          \
+  X(glCreateProgram) X(glAttachShader) X(glLinkProgram)                             \
+  X(glGetProgramiv) X(glGetProgramInfoLog) X(glUseProgram)                          \
+  X(glDeleteProgram) X(glGetUniformLocation) X(glUniform1i)
+// clang-format on
 
 struct GlApi {
 #define GLC_GL_MEMBER(name) decltype(&::name) name = nullptr;

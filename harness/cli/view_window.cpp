@@ -13,11 +13,12 @@ namespace glc {
 
 // The few GL calls the window makes, taken from its own context through glfwGetProcAddress,
 // so that they can never reach libOSMesa's gl* symbols (gl_api.h explains the hazard).
-#define GLC_VIEW_GL_FUNCTIONS(X)                                                            \
-  X(glViewport)                                                                             \
-  X(glClearColor)                                                                           \
-  X(glClear) X(glDisable) X(glWindowPos2i) X(glPixelStorei) X(glDrawPixels) X(glReadBuffer) \
-      X(glReadPixels)
+// clang-format off
+#define GLC_VIEW_GL_FUNCTIONS(X)                  \
+  X(glViewport) X(glClearColor) X(glClear)        \
+  X(glDisable) X(glWindowPos2i) X(glPixelStorei)  \
+  X(glDrawPixels) X(glReadBuffer) X(glReadPixels)
+// clang-format on
 
 struct ViewWindow::Gl {
 #define GLC_VIEW_GL_MEMBER(name) decltype(&::name) name = nullptr;
