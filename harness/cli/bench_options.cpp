@@ -4,25 +4,13 @@
 #include <stdexcept>
 
 #include "harness/backends/backend.h"
+#include "harness/cli/option_tokens.h"
 #include "harness/cli/render_args.h"
 
 namespace glc {
 namespace {
 
 constexpr int kMaxSide = 8192;  // the loader's limit on `size` (cases/README.md)
-
-std::vector<std::string> split_commas(const std::string& text) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t comma = text.find(',', start);
-    const std::string item = text.substr(start, comma - start);
-    if (!item.empty()) out.push_back(item);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
-}
 
 // Only the nine built-in names: a user's glsl:VERT,FRAG pair has no double reference of its own
 // shading to measure accuracy against, so it is graded, not benchmarked.
@@ -31,19 +19,6 @@ void check_backend(const std::string& name) {
   if (std::find(names.begin(), names.end(), name) == names.end())
     throw std::invalid_argument("unknown backend '" + name + "' (known: " + known_backend_list() +
                                 ")");
-}
-
-int parse_positive(const std::string& option, const std::string& text) {
-  std::size_t used = 0;
-  int value = 0;
-  try {
-    value = std::stoi(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || value < 1)
-    throw std::invalid_argument(option + " must be a whole number >= 1, got '" + text + "'");
-  return value;
 }
 
 }  // namespace
@@ -55,7 +30,8 @@ FramebufferSize parse_size(const std::string& option, const std::string& text) {
   if (x == std::string::npos) throw std::invalid_argument(expected);
   FramebufferSize size;
   try {
-    size = {parse_positive(option, text.substr(0, x)), parse_positive(option, text.substr(x + 1))};
+    size = {parse_positive_int(option, text.substr(0, x)),
+            parse_positive_int(option, text.substr(x + 1))};
   } catch (const std::invalid_argument&) {
     throw std::invalid_argument(expected);
   }
@@ -65,26 +41,17 @@ FramebufferSize parse_size(const std::string& option, const std::string& text) {
 
 BenchOptions parse_bench_options(const Args& args) {
   BenchOptions o;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (!args[i].starts_with("-")) {
-      o.cases.push_back(args[i]);
+  for (const auto& [positional, a, v] : tokenize_options(args)) {
+    if (positional) {
+      o.cases.push_back(v);
       continue;
-    }
-    std::string a = args[i], v;
-    if (const std::size_t eq = a.find('='); a.starts_with("--") && eq != std::string::npos) {
-      v = a.substr(eq + 1);
-      a.resize(eq);
-    } else if (i + 1 == args.size()) {
-      throw std::invalid_argument(a + " needs a value");
-    } else {
-      v = args[++i];
     }
     if (a == "--backends") {
       o.backends = split_commas(v);
       if (o.backends.empty()) throw std::invalid_argument("--backends needs at least one name");
       for (const std::string& b : o.backends) check_backend(b);
     } else if (a == "--repeat") {
-      o.repeat = parse_positive(a, v);
+      o.repeat = parse_positive_int(a, v);
     } else if (a == "--size") {
       o.size = parse_size(a, v);
     } else if (a == "--out") {
@@ -112,7 +79,7 @@ BenchWorkerArgs parse_bench_worker_args(const Args& args) {
     if (a == "--backend")
       w.backend = v;
     else if (a == "--repeat")
-      w.repeat = parse_positive(a, v);
+      w.repeat = parse_positive_int(a, v);
     else if (a == "--size")
       w.size = parse_size(a, v);
     else if (a == "--result")

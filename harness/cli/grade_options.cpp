@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "harness/cli/option_tokens.h"
+
 namespace glc {
 namespace {
 
@@ -33,23 +35,10 @@ std::string command_line(const Args& args) {
 GradeOptions parse_grade_options(const Args& args) {
   GradeOptions o;
   std::vector<std::string> positional;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (!args[i].starts_with("-")) {
-      positional.push_back(args[i]);
+  for (const auto& [is_positional, a, v] : tokenize_options(args)) {
+    if (is_positional) {
+      positional.push_back(v);
       continue;
-    }
-    // "--opt value", "--opt=value" and "-jN", as in glconform run.
-    std::string a = args[i], v;
-    if (const std::size_t eq = a.find('='); a.starts_with("--") && eq != std::string::npos) {
-      v = a.substr(eq + 1);
-      a.resize(eq);
-    } else if (a.starts_with("-j") && a.size() > 2) {
-      v = a.substr(2);
-      a = "-j";
-    } else if (i + 1 == args.size()) {
-      throw std::invalid_argument(a + " needs a value");
-    } else {
-      v = args[++i];
     }
     if (a == "--rubric")
       o.rubric = v;
