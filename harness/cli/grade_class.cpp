@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <ctime>
 #include <filesystem>
 #include <mutex>
 #include <stdexcept>
@@ -12,20 +11,12 @@
 #include "harness/cli/grade_text.h"
 #include "harness/cli/render_variant.h"
 #include "harness/cli/runner.h"
+#include "harness/text/utc_time.h"
 
 namespace glc {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string utc_now() {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
 
 bool same_folder(const fs::path& a, const fs::path& b) {
   std::error_code ec;

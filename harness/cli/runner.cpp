@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <ctime>
 #include <filesystem>
 #include <mutex>
 #include <thread>
@@ -13,18 +12,10 @@
 #include "harness/report/json_report.h"
 #include "harness/report/junit_report.h"
 #include "harness/report/progress.h"
+#include "harness/text/utc_time.h"
 
 namespace glc {
 namespace {
-
-std::string utc_now() {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
 
 std::string worst_status(const std::vector<ComparisonRecord>& records) {
   const ComparisonRecord* worst = nullptr;
