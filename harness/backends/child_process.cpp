@@ -55,7 +55,9 @@ std::optional<int> wait_with_deadline(pid_t pid, double timeout_seconds) {
 
 TempDir::TempDir(const std::string& prefix) {
   const char* tmp = std::getenv("TMPDIR");
-  std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/" + prefix + "-XXXXXX";
+  // mkdtemp replaces the template's last six characters, which must be 'X'.
+  std::string pattern =
+      std::string(tmp && *tmp ? tmp : "/tmp") + "/" + prefix + "-" + std::string(6, 'X');
   if (mkdtemp(pattern.data()) != nullptr) path_ = pattern;
 }
 

@@ -1,11 +1,10 @@
 #include "harness/cli/grade_student.h"
 
-#include <stdlib.h>
-
 #include <algorithm>
 #include <optional>
 #include <stdexcept>
 
+#include "harness/backends/child_process.h"
 #include "harness/cli/case_runner.h"
 #include "harness/cli/grade_text.h"
 #include "harness/compare/heatmap.h"
@@ -146,16 +145,11 @@ class ShaderPaths {
       : vertex_((s.folder / rubric.vertex_shader).string()),
         fragment_((s.folder / rubric.fragment_shader).string()) {
     if (vertex_.find(',') == std::string::npos) return;
-    std::string pattern = (fs::temp_directory_path() / "glconform-grade-XXXXXX").string();
-    if (mkdtemp(pattern.data()) == nullptr)
+    copy_.emplace("glconform-grade");
+    if (copy_->path().empty())
       throw std::runtime_error("cannot make a temporary folder for " + s.student + "'s shaders");
-    copy_ = pattern;
     vertex_ = copy_into(vertex_, rubric.vertex_shader);
     fragment_ = copy_into(fragment_, rubric.fragment_shader);
-  }
-  ~ShaderPaths() {
-    std::error_code ignored;
-    if (!copy_.empty()) fs::remove_all(copy_, ignored);
   }
   ShaderPaths(const ShaderPaths&) = delete;
   ShaderPaths& operator=(const ShaderPaths&) = delete;
@@ -164,14 +158,14 @@ class ShaderPaths {
 
  private:
   std::string copy_into(const std::string& from, const std::string& name) const {
-    const fs::path to = fs::path(copy_) / fs::path(name).filename();
+    const fs::path to = fs::path(copy_->path()) / fs::path(name).filename();
     fs::copy_file(from, to);
     return to.string();
   }
 
   std::string vertex_;
   std::string fragment_;
-  std::string copy_;  // the private folder, when the shaders were copied
+  std::optional<TempDir> copy_;  // the private folder, when the shaders were copied
 };
 
 void set_status(StudentGrade& g, GradeStatus status, const std::string& note) {
