@@ -16,13 +16,16 @@ constexpr Command kCommands[] = {
     {"run", cmd_run,
      "run [PATHS...] [--backends A,B] [--out DIR] [--junit FILE] [-j N] [--shard I/N] "
      "[--filter RE]\n      render and compare every case; exit 0 pass, 1 fail, 2 bad input"},
-    {"render", cmd_render, "render CASE --backend B -o OUT.png\n      one case, one backend"},
+    {"render", cmd_render,
+     "render CASE --backend B -o OUT.png [--timeout S] [--egl-device N]\n      one case, one "
+     "backend; exit 0 ok, 1 render failed, 2 bad input, 3 backend not supported here"},
     {"diff", cmd_diff,
      "diff A.png B.png [--threshold N] [--edge N] [-o HEAT.png]\n      compare two images "
      "(exit 0 pass, 1 warn, 2 fail, 3 size mismatch, 4 file error)"},
     {"goldens", cmd_goldens, "goldens --check | --update\n      reference images vs goldens/"},
     {"grade", cmd_grade,
-     "grade SUBMISSIONS --rubric R --out DIR [-j N]\n      one report per student, a class CSV"},
+     "grade SUBMISSIONS --rubric R --out DIR [-j N] [--timeout S]\n      one report per "
+     "student, DIR/class.csv and DIR/index.html (examples/grading/README.md)"},
     {"bench", cmd_bench,
      "bench [CASES...] [--backends A,B] [--repeat N] [--size WxH] [--out DIR]\n      speed vs "
      "accuracy sweep: DIR/bench.csv, DIR/bench.svg, a table of time ratios to the reference"},
