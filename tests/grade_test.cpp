@@ -127,6 +127,10 @@ TEST_CASE("grade: the sample class gets its marks, one report per student and a 
   CHECK(fs::exists(out / "bob_reflection/images/basics/specular_32/heat.png"));
   CHECK(fs::exists(out / "alice_correct/images/basics/specular_32/expected.png"));
   CHECK_THAT(read_text(out / "carol_syntax/report.html"), Catch::Contains("compile failed"));
+  // The score heads the student's page (not only the command line shown under it).
+  CHECK_THAT(read_text(out / "alice_correct/report.html"),
+             Catch::Contains("<h2>Assignment 3: per-fragment Phong shading, student "
+                             "alice_correct: 10 of 10 points"));
   CHECK_THAT(read_text(out / "bob_reflection/report.html"), Catch::Contains("0 of 3 points"));
 }
 

@@ -27,9 +27,10 @@ void write_student_report(const StudentGrade& g, const Rubric& rubric, const Gra
                           const std::string& started, double seconds) {
   RunReport report;
   report.out_dir = (fs::path(options.out_dir) / g.student).string();
-  report.command = options.command + "  # " + rubric.title + ", student " + g.student + ": " +
-                   points_text(g.points) + " of " + points_text(g.max_points) + " points (" +
-                   percent_text(g.percent()) + "%), " + grade_status_name(g.status);
+  report.headline = rubric.title + ", student " + g.student + ": " + points_text(g.points) +
+                    " of " + points_text(g.max_points) + " points (" + percent_text(g.percent()) +
+                    "%), " + grade_status_name(g.status);
+  report.command = options.command + "  # " + report.headline;
   report.started_utc = started;
   report.complete = true;
   report.cases_total = report.cases_done = static_cast<int>(g.records.size());

@@ -145,14 +145,14 @@ std::string report_html(const RunReport& report) {
       "data:; style-src 'unsafe-inline'; script-src 'unsafe-inline'\">"
       "<title>glconform report</title><style>";
   out += kReportCss;
-  out +=
-      "</style></head><body data-report=\"loading\"><h1>glconform report</h1><div "
-      "class=\"meta\">started " +
-      esc(report.started_utc) + ", " + number_text(report.elapsed_seconds, 1) + " s, " +
-      std::to_string(report.cases_done) + " cases, " + std::to_string(report.records.size()) +
-      " comparisons<br><code>" + esc(report.command) +
-      "</code><br>Pixel positions are GL window coordinates: x right, y up from the bottom "
-      "row.</div>";
+  out += "</style></head><body data-report=\"loading\"><h1>glconform report</h1>" +
+         (report.headline.empty() ? std::string() : "<h2>" + esc(report.headline) + "</h2>") +
+         "<div class=\"meta\">started " + esc(report.started_utc) + ", " +
+         number_text(report.elapsed_seconds, 1) + " s, " + std::to_string(report.cases_done) +
+         " cases, " + std::to_string(report.records.size()) + " comparisons<br><code>" +
+         esc(report.command) +
+         "</code><br>Pixel positions are GL window coordinates: x right, y up from the bottom "
+         "row.</div>";
   out += banner(report) + summary_html(report);
   out +=
       "<div class=\"filters\"><button data-only=\"failing\">failures only</button><button "

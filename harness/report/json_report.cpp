@@ -91,6 +91,7 @@ std::string results_json(const RunReport& report) {
   std::string out = "{\n  \"tool\": \"glconform\",\n";
   out += "  \"complete\": " + std::string(report.complete ? "true" : "false") + ",\n";
   out += "  \"command\": " + json_string(report.command) + ",\n";
+  if (!report.headline.empty()) out += "  \"headline\": " + json_string(report.headline) + ",\n";
   out += "  \"started_utc\": " + json_string(report.started_utc) + ",\n";
   out += "  \"elapsed_seconds\": " + number(report.elapsed_seconds) + ",\n";
   out += "  \"cases_total\": " + std::to_string(report.cases_total) + ",\n";

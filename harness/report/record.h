@@ -51,6 +51,7 @@ struct ComparisonRecord {
 struct RunReport {
   std::string out_dir;      // where report.html and results.json live
   std::string command;      // the command line, for reproduction
+  std::string headline;     // shown above everything when set, e.g. a student's score
   std::string started_utc;  // ISO 8601
   bool complete = false;    // false while running, and in a report left by an interrupted run
   int cases_total = 0;
