@@ -18,9 +18,8 @@ std::string text_or(const YAML::Node& n, const char* key, std::string fallback) 
 void check_renders_reflection(const YAML::Node& n, const char* key, const std::string& file) {
   if (!n[key] || renders_reflection_specular(n[key].Scalar())) return;
   fail_at(file, n[key],
-          "backend '" + n[key].Scalar() +
-              "' cannot render specular_model: reflection (GL uses the half vector, spec "
-              "2.14.1); compare reference backends or a user's shaders (glsl:VERT,FRAG)");
+          "backend '" + n[key].Scalar() + "' " + kReflectionNotSupported +
+              "; compare reference backends or a user's shaders (glsl:VERT,FRAG)");
 }
 
 Comparison comparison_from(const YAML::Node& n, bool reference_only, const std::string& file) {

@@ -23,9 +23,7 @@ TimedRender time_backend(const LoadedCase& loaded, const Scene& scene, const std
                          const BenchOptions& options) {
   if (loaded.expect.reference_only && !renders_reflection_specular(backend)) {
     TimedRender refused;
-    refused.failure = RenderFailure{RenderFailure::Kind::not_supported,
-                                    "cannot render specular_model: reflection (GL uses the half "
-                                    "vector, spec 2.14.1)"};
+    refused.failure = RenderFailure{RenderFailure::Kind::not_supported, kReflectionNotSupported};
     return refused;
   }
   if (needs_isolation(backend))

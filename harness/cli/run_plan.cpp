@@ -122,9 +122,7 @@ std::vector<PlannedComparison> plan_comparisons(const LoadedCase& loaded,
                         deviation_for(e, c.actual),
                         {}};
     if (e.reference_only && !renders_reflection_specular(c.actual))
-      p.not_supported = c.actual +
-                        " cannot render specular_model: reflection (GL uses the "
-                        "half vector, spec 2.14.1)";
+      p.not_supported = c.actual + " " + kReflectionNotSupported;
     out.push_back(std::move(p));
   }
   return out;

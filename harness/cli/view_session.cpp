@@ -25,9 +25,7 @@ Image grey(int width, int height) {
 RenderResult render_with(const LoadedCase& loaded, const std::string& backend) {
   if (loaded.expect.reference_only && !renders_reflection_specular(backend)) {
     RenderResult refused;
-    refused.failure = RenderFailure{RenderFailure::Kind::not_supported,
-                                    "cannot render specular_model: reflection (GL uses the half "
-                                    "vector, spec 2.14.1)"};
+    refused.failure = RenderFailure{RenderFailure::Kind::not_supported, kReflectionNotSupported};
     return refused;
   }
   if (needs_isolation(backend)) return render_isolated(loaded.path, backend);
