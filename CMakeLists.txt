@@ -21,21 +21,21 @@ endif()
 find_package(glm REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Catch2 2 REQUIRED)
-find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(glfw3 3.3 REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
-# Debian 12's OpenImageIO config lists /usr/include/opencv4 on its imported target even though
-# nothing of OpenCV is needed to use it; CMake then refuses a missing include directory. Drop it.
-find_package(OpenImageIO REQUIRED)
-foreach(prop INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
-  get_target_property(dirs OpenImageIO::OpenImageIO ${prop})
-  if(dirs)
-    list(FILTER dirs EXCLUDE REGEX "opencv4")
-    set_target_properties(OpenImageIO::OpenImageIO PROPERTIES ${prop} "${dirs}")
-  endif()
-endforeach()
+# Mesa is opened at run time (harness/backends/dynamic_library.h), never linked: the build needs
+# only the headers of GL/gl.h, GL/osmesa.h and EGL/egl.h, which these pkg-config modules stand
+# for (libgl-dev, libosmesa6-dev, libegl-dev). CMake's FindOpenGL would also demand libOpenGL.so
+# (libopengl-dev), a library nothing here links.
+pkg_check_modules(MESA_HEADERS REQUIRED gl osmesa egl)
+
+# OpenImageIO through its pkg-config file, not its CMake package config: Debian 12's config
+# declares the command-line tools (iconvert, idiff, iv...) as imported targets and stops the
+# configure step when openimageio-tools, which pulls in Qt 5, is not installed; it also lists
+# /usr/include/opencv4 as an include directory of the library. The .pc file names exactly the
+# two libraries and the include directory.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
 include(CTest)
 include(Catch)

@@ -28,8 +28,8 @@ glc_install_packages() {
   missing=$(glc_missing_packages)
   [ -z "$missing" ] && return 0
   if [ "$(id -u)" != 0 ]; then
-    echo "glconform needs these Debian packages; run as root:" >&2
-    echo "  apt-get install -y $missing" >&2
+    echo "glconform needs these Debian packages; run as root, then run this command again:" >&2
+    echo "  apt-get update && apt-get install -y --no-install-recommends $missing" >&2
     exit 2
   fi
   echo "== installing: $missing"
