@@ -40,7 +40,8 @@ std::vector<fs::path> files_under(const fs::path& dir, const std::string& extens
 // a second document), NaN and infinities (numbers to a schema validator), relations between
 // values, and what a backend can render.
 const std::set<std::string> kUnparseable = {"yaml_unclosed_flow_list", "yaml_tab_indentation",
-                                            "yaml_bad_indentation", "second_document"};
+                                            "yaml_bad_indentation", "second_document",
+                                            "binary_garbage"};
 const std::set<std::string> kBeyondSchema = {
     "duplicate_top_key",     "duplicate_material_key", "light_listed_twice",
     "look_at_eye_is_center", "look_at_up_parallel",    "ortho_left_equals_right",

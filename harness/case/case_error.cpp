@@ -1,10 +1,12 @@
 #include "harness/case/load_case.h"
+#include "harness/text/escape.h"
 
 namespace glc {
 
 namespace {
 std::string located(const std::string& file, int line, int column, const std::string& text) {
-  return file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + text;
+  return printable(file) + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
+         printable(text);
 }
 }  // namespace
 
@@ -13,7 +15,7 @@ CaseError::CaseError(std::string f, int l, int c, std::string m)
       file(std::move(f)),
       line(l),
       column(c),
-      message(std::move(m)) {}
+      message(printable(m)) {}
 
 std::string CaseWarning::to_string() const {
   return located(file, line, column, "warning: " + message);

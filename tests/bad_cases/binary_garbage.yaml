@@ -1,0 +1,2 @@
+description: "bad \¿ byte"
+draws: [{mesh: {sphere: {}}}]
