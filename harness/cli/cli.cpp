@@ -1,7 +1,10 @@
 #include "harness/cli/cli.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <string_view>
+
+#include "harness/cli/command_help.h"
 
 namespace glc {
 namespace {
@@ -10,28 +13,36 @@ struct Command {
   std::string_view name;
   int (*run)(const Args&);
   std::string_view usage;
+  const char* const* help;  // `glconform NAME --help` (command_help.cpp)
 };
 
 constexpr Command kCommands[] = {
     {"run", cmd_run,
      "run [PATHS...] [--backends A,B] [--out DIR] [--junit FILE] [-j N] [--shard I/N] "
-     "[--filter RE]\n      render and compare every case; exit 0 pass, 1 fail, 2 bad input"},
+     "[--filter RE]\n      render and compare every case; exit 0 pass, 1 fail, 2 bad input",
+     &kRunHelp},
     {"render", cmd_render,
      "render CASE --backend B -o OUT.png [--timeout S] [--egl-device N]\n      one case, one "
-     "backend; exit 0 ok, 1 render failed, 2 bad input, 3 backend not supported here"},
+     "backend; exit 0 ok, 1 render failed, 2 bad input, 3 backend not supported here",
+     &kRenderHelp},
     {"diff", cmd_diff,
      "diff A.png B.png [--threshold N] [--edge N] [-o HEAT.png]\n      compare two images "
-     "(exit 0 pass, 1 warn, 2 fail, 3 size mismatch, 4 file error)"},
-    {"goldens", cmd_goldens, "goldens --check | --update\n      reference images vs goldens/"},
+     "(exit 0 pass, 1 warn, 2 fail, 3 size mismatch, 4 file error)",
+     &kDiffHelp},
+    {"goldens", cmd_goldens, "goldens --check | --update\n      reference images vs goldens/",
+     &kGoldensHelp},
     {"grade", cmd_grade,
      "grade SUBMISSIONS --rubric R --out DIR [-j N] [--timeout S]\n      one report per "
-     "student, DIR/class.csv and DIR/index.html (examples/grading/README.md)"},
+     "student, DIR/class.csv and DIR/index.html (examples/grading/README.md)",
+     &kGradeHelp},
     {"bench", cmd_bench,
      "bench [CASES...] [--backends A,B] [--repeat N] [--size WxH] [--out DIR]\n      speed vs "
-     "accuracy sweep: DIR/bench.csv, DIR/bench.svg, a table of time ratios to the reference"},
+     "accuracy sweep: DIR/bench.csv, DIR/bench.svg, a table of time ratios to the reference",
+     &kBenchHelp},
     {"view", cmd_view,
      "view CASE [--backend B] [--diff] [--frames N] [--screenshot OUT.png]\n      interactive "
-     "window, reloads the case on save; keys 1-9 backend, D diff, Esc quit"},
+     "window, reloads the case on save; keys 1-9 backend, D diff, Esc quit",
+     &kViewHelp},
 };
 
 void print_usage(std::FILE* out) {
@@ -40,7 +51,9 @@ void print_usage(std::FILE* out) {
                "usage: glconform <command> [options]\n\n");
   for (const Command& c : kCommands)
     std::fprintf(out, "  %.*s\n", static_cast<int>(c.usage.size()), c.usage.data());
-  std::fprintf(out, "\n  --help       this text\n  --version    print the version\n");
+  std::fprintf(out,
+               "\n  --help       this text; glconform COMMAND --help: that command's options, "
+               "defaults and exit codes\n  --version    print the version\n");
 }
 
 }  // namespace
@@ -60,8 +73,16 @@ int cli_main(int argc, char** argv) {
     return 0;
   }
   Args args(argv + 2, argv + argc);
-  for (const Command& c : kCommands)
-    if (c.name == first) return c.run(args);
+  const bool wants_help = std::any_of(
+      args.begin(), args.end(), [](const std::string& a) { return a == "--help" || a == "-h"; });
+  for (const Command& c : kCommands) {
+    if (c.name != first) continue;
+    if (wants_help) {
+      std::fputs(*c.help, stdout);
+      return 0;
+    }
+    return c.run(args);
+  }
   std::fprintf(stderr, "glconform: unknown command '%s' (try --help)\n", argv[1]);
   return 2;
 }

@@ -1,0 +1,137 @@
+// The text of `glconform COMMAND --help`, one per row of the command table (cli.cpp): usage,
+// every option with its default, and the exit codes, as docs/architecture.md "Command line"
+// states them.
+#include "harness/cli/command_help.h"
+
+namespace glc {
+
+const char* const kRunHelp = R"(usage: glconform run [PATHS...] [options]
+
+Renders every case under PATHS (files or folders; default: the cases root) on every backend it
+compares, compares each pair, prints progress and a summary table, and writes DIR/report.html
+and DIR/results.json. Every case is loaded first: one bad case stops the run before anything
+renders. Mesa renders run in child processes with a 30 s limit each.
+
+options:
+  --backends A,B     only these backends (default: every backend each case compares)
+  --filter RE        only cases whose name matches the ECMAScript regex RE (default: all)
+  --shard I/N        only the I-th of N equal slices of the cases, 1-based (default: 1/1)
+  -j N, --jobs N     cases rendered at once (default: 1)
+  --out DIR          report folder (default: report)
+  --junit FILE       also write a JUnit XML file, one testcase per case x backend (default: none)
+  --cases-root DIR   folder case names are relative to (default: cases)
+  -h, --help         this text
+
+exit: 0 every comparison passed or failed as a recorded known deviation; 1 any failure, crash,
+      timeout or unexpected pass; 2 bad input (options or a case), nothing written
+)";
+
+const char* const kRenderHelp = R"(usage: glconform render CASE --backend B -o OUT.png [options]
+
+Renders one case on one backend and writes the image as a PNG (top row first). Mesa backends
+render in a child process.
+
+options:
+  -b B, --backend B  the backend: reference, reference-phong, reference-float,
+                     reference-phong-float, osmesa, osmesa-softpipe, egl, glsl-gouraud,
+                     glsl-phong or glsl:VERT,FRAG (required)
+  -o F, --output F   the PNG to write (required)
+  --timeout S        seconds before a Mesa render is killed (default: 30)
+  --egl-device N     egl only: render on EGL device N (EGL_EXT_platform_device) instead of the
+                     surfaceless platform
+  -h, --help         this text
+
+exit: 0 written; 1 the render failed (crash, timeout, driver error); 2 bad input, nothing
+      written; 3 the backend is not supported on this machine
+)";
+
+const char* const kDiffHelp = R"(usage: glconform diff A.png B.png [options]
+
+Compares two PNG images per channel, A as expected and B as actual, and prints the statistics
+(max, mean, RMSE, PSNR, pixels over the threshold, the worst pixel in GL window coordinates).
+
+options:
+  --threshold N      largest per-channel difference in LSB that still matches (default: 1)
+  --edge N           excuse a difference that a pixel within N pixels matches (default: 0,
+                     off; a PNG carries no edge mask, so every pixel may be excused)
+  --mask MASK.png    write the mask of the pixels that failed, as a PNG
+  -o HEAT.png        write a heatmap of the differences
+  -h, --help         this text
+
+exit: 0 pass; 1 warn (every pixel over the threshold excused by --edge); 2 fail; 3 size
+      mismatch; 4 file error or bad usage (the codes of OpenImageIO's idiff)
+)";
+
+const char* const kGoldensHelp = R"(usage: glconform goldens --check | --update [CASES...] [options]
+
+Renders every case (default: all of the cases root) on the reference and compares the image
+exactly with its golden PNG, or rewrites the goldens that differ. Needs no GL.
+
+options:
+  --check            compare and list every golden that is missing or differs
+  --update           rewrite missing and differing goldens, each atomically; refused when
+                     CI=true
+  --goldens DIR      the goldens folder (default: goldens)
+  --cases-root DIR   folder case names are relative to (default: cases)
+  -h, --help         this text
+
+exit: 0 every golden matches (--check) or was written (--update); 1 a golden is missing or
+      differs, or could not be written; 2 bad input or --update under CI=true
+)";
+
+const char* const kGradeHelp =
+    R"(usage: glconform grade SUBMISSIONS --rubric RUBRIC.yaml --out DIR [options]
+
+Grades a class: SUBMISSIONS holds one folder per student with the shaders the rubric names;
+each item of the rubric renders a case with the student's shaders and compares it with the
+reference. Writes one report per student, DIR/class.csv and DIR/index.html. Everything is
+checked before anything is graded. See examples/grading/README.md.
+
+options:
+  --rubric FILE      the rubric (required)
+  --out DIR          where the reports go (required)
+  -j N, --jobs N     students graded at once (default: 1)
+  --timeout S        seconds before one render is killed (default: the rubric's)
+  --cases-root DIR   folder the rubric's case paths are relative to (default: cases)
+  -h, --help         this text
+
+exit: 0 the class was graded, whatever the students scored; 1 the expected images or the
+      class files could not be made; 2 bad input (options, rubric, submissions), nothing
+      written
+)";
+
+const char* const kBenchHelp = R"(usage: glconform bench [CASES...] [options]
+
+Times every case x backend (default: the built-in bench scenes) after one warm-up render, Mesa
+in a timing child per driver, and measures each image's error against the double-precision
+reference of the same shading. Writes DIR/bench.csv and DIR/bench.svg and prints a table of
+time ratios to the reference timed in the same run.
+
+options:
+  --backends A,B     only these backends (default: every backend)
+  --repeat N         timed renders per case x backend (default: 5)
+  --size WxH         override every case's size, each side 1..8192 (default: the case's)
+  --out DIR          output folder (default: bench)
+  --cases-root DIR   folder case names are relative to (default: cases)
+  -h, --help         this text
+
+exit: 0 measured and written; 1 a render or a file failed; 2 bad input, nothing written
+)";
+
+const char* const kViewHelp = R"(usage: glconform view CASE [options]
+
+Opens a window showing the case as a backend renders it, 1:1, and reloads the case whenever its
+file changes (a bad edit keeps the last good image and prints the error). Needs an X display.
+keys: 1-9 choose a backend, D toggles the diff against the reference, Esc quits.
+
+options:
+  --backend B        the backend shown first (default: reference)
+  --diff             start in the diff view
+  --frames N         draw N frames, then exit (for scripts and tests)
+  --screenshot F     on exit, write what the window shows as a PNG
+  -h, --help         this text
+
+exit: 0 closed; 1 a render failed; 2 bad input; 3 no display could be opened
+)";
+
+}  // namespace glc
