@@ -1,6 +1,6 @@
-// Which pixels a triangle covers, as a parameter (DESIGN.md stage 7). The spec (3.5.1) requires
-// only that shared edges produce each fragment once; drivers choose the tie rule and the
-// sub-pixel grid. Profiles here reproduce the drivers measured in MESA_NOTES.md.
+// Which pixels a triangle covers, as a parameter (docs/architecture.md stage 7). The spec (3.5.1)
+// requires only that shared edges produce each fragment once; drivers choose the tie rule and the
+// sub-pixel grid. Profiles here reproduce the drivers measured in docs/mesa-notes.md.
 #pragma once
 
 namespace glc {

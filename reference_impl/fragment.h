@@ -46,7 +46,7 @@ RVec4<Real> color_sum(const RVec4<Real>& primary, const RVec4<Real>& secondary) 
 
 // Float to 8-bit unsigned normalized (spec 2.14.9: c (2^8 - 1), rounded): clamp to [0, 1], then
 // round fl(c * 255) to nearest, ties to even, in the precision of the computation
-// (MESA_NOTES.md: llvmpipe's rule for lit colours, glColor and glClear alike).
+// (docs/mesa-notes.md: llvmpipe's rule for lit colours, glColor and glClear alike).
 template <typename Real>
 std::uint8_t to_unorm8(Real c) {
   return static_cast<std::uint8_t>(std::nearbyint(clamp01(c) * Real(255)));

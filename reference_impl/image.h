@@ -1,6 +1,6 @@
-// What every backend produces for a Scene (DESIGN.md: "Image (RGBA8 + optional float RGBA +
-// coverage/edge mask)"). Pixels are stored in GL window order: index (y * width + x), y counted
-// up from the bottom as glReadPixels returns them. PNG writers flip to top-row-first.
+// What every backend produces for a Scene (docs/architecture.md: "Image (RGBA8 + optional float
+// RGBA + coverage/edge mask)"). Pixels are stored in GL window order: index (y * width + x), y
+// counted up from the bottom as glReadPixels returns them. PNG writers flip to top-row-first.
 #pragma once
 
 #include <cstdint>

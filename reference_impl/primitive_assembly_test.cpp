@@ -1,5 +1,5 @@
 // Primitive assembly (spec 2.6.1) and the flat-shading provoking vertex of each primitive type
-// (spec table 2.12, as measured on llvmpipe in MESA_NOTES.md).
+// (spec table 2.12, as measured on llvmpipe in docs/mesa-notes.md).
 #include "reference_impl/primitive_assembly.h"
 
 #include <catch2/catch.hpp>

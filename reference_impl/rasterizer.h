@@ -24,7 +24,7 @@ struct GridPoint {
 };
 
 // Snap one window coordinate: round((c - o) * 2^bits) to nearest, ties to even, with o = 1/2
-// or 0 (MESA_NOTES.md: llvmpipe computes fl(c - 1/2) in the vertex's precision, then rounds).
+// or 0 (docs/mesa-notes.md: llvmpipe computes fl(c - 1/2) in the vertex's precision, then rounds).
 // std::nearbyint rounds to even in the default rounding mode.
 template <typename Real>
 double snap(Real c, const CoverageProfile& profile) {

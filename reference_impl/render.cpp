@@ -1,7 +1,7 @@
-// The reference pipeline in spec order (DESIGN.md): vertex stage and lighting (lighting.h),
-// primitive assembly, clipping, perspective division and viewport, facing and culling,
-// rasterization, per-fragment shading, depth test, write. Single-threaded, so the same Scene
-// always gives the same bits.
+// The reference pipeline in spec order (docs/architecture.md): vertex stage and lighting
+// (lighting.h), primitive assembly, clipping, perspective division and viewport, facing and
+// culling, rasterization, per-fragment shading, depth test, write. Single-threaded, so the same
+// Scene always gives the same bits.
 #include "reference_impl/render.h"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// The Scene: the one contract between the case loader and every backend (see DESIGN.md).
+// The Scene: the one contract between the case loader and every backend (see docs/architecture.md).
 // Plain data, complete and explicit: after loading, no backend consults YAML or defaults.
 #pragma once
 

@@ -31,7 +31,8 @@ foreach(case_file ${case_files})
   set_tests_properties("mesa: ${case_name}" PROPERTIES LABELS "${case_folder};mesa" TIMEOUT 300)
 endforeach()
 
-# Every C++ file as .clang-format says (STYLE.md): the check fails on the first difference.
+# Every C++ file as .clang-format says (docs/conventions.md); the check fails on the first
+# difference.
 find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)
   add_test(NAME "format: clang-format --dry-run --Werror"

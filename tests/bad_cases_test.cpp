@@ -1,4 +1,4 @@
-// The bad-input corpus through the real program, as a user meets it (CASE_FORMAT.md "Errors"):
+// The bad-input corpus through the real program, as a user meets it (docs/case-format.md "Errors"):
 // `glconform render FILE --backend reference -o OUT.png` must print the expected
 // FILE:LINE:COL: message as its first line on stderr, exit 2, and write nothing.
 #include <sys/wait.h>

@@ -109,7 +109,7 @@ TEST_CASE("every Mesa backend renders the lit sphere in a child and reports its 
     CHECK(r.seconds > 0);
     images[e.backend] = *r.image;
   }
-  CHECK(max_difference(images["osmesa"], images["egl"]) == 0);  // MESA_NOTES.md
+  CHECK(max_difference(images["osmesa"], images["egl"]) == 0);  // docs/mesa-notes.md
   CHECK(max_difference(images["osmesa"], images["glsl-gouraud"]) <= 1);
   CHECK(max_difference(images["osmesa"], images["osmesa-softpipe"]) <= 1);
   // Per-fragment lighting differs from per-vertex by design, but is the same lit sphere.

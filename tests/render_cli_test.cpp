@@ -1,6 +1,6 @@
-// `glconform render` exit codes (DESIGN.md "Command line"): 0 and the PNG written; 2 bad input
-// with the loader's FILE:LINE:COL message and nothing written; 3 not supported with the reason;
-// 1 any other failure with its message.
+// `glconform render` exit codes (docs/architecture.md "Command line"): 0 and the PNG written; 2 bad
+// input with the loader's FILE:LINE:COL message and nothing written; 3 not supported with the
+// reason; 1 any other failure with its message.
 #include <sys/wait.h>
 #include <unistd.h>
 

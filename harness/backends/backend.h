@@ -1,4 +1,4 @@
-// One interface for every way of turning a Scene into an Image (DESIGN.md "backends/").
+// One interface for every way of turning a Scene into an Image (docs/architecture.md "backends/").
 #pragma once
 
 #include <memory>
@@ -29,11 +29,12 @@ struct RenderResult {
 class Backend {
  public:
   virtual ~Backend() = default;
-  virtual std::string name() const = 0;  // as in CASE_FORMAT.md: reference, osmesa, glsl-phong...
+  // The backend's name as docs/case-format.md lists it: reference, osmesa, glsl-phong...
+  virtual std::string name() const = 0;
   virtual RenderResult render(const Scene& scene) = 0;
 };
 
-// Every backend name CASE_FORMAT.md lists, in report order; `glsl:VERT,FRAG` is parsed apart.
+// Every backend name docs/case-format.md lists, in report order; `glsl:VERT,FRAG` is parsed apart.
 const std::vector<std::string>& known_backend_names();
 
 // nullptr when the name is unknown. Mesa backends render in-process here; isolation in a child

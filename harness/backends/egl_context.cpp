@@ -111,7 +111,7 @@ ContextOrFailure create_egl_context(std::optional<int> device) {
   if (!lib.bind_api(EGL_OPENGL_API))
     return context_failure(Kind::not_supported, egl_failure("eglBindAPI(EGL_OPENGL_API)"));
   // No surface type (an FBO is drawn into) and 8 alpha bits asked for explicitly: otherwise a
-  // 10-10-10-2 config sorts first (MESA_NOTES.md).
+  // 10-10-10-2 config sorts first (docs/mesa-notes.md).
   const EGLint config_attribs[] = {EGL_SURFACE_TYPE, 0, EGL_RED_SIZE,        8,
                                    EGL_GREEN_SIZE,   8, EGL_BLUE_SIZE,       8,
                                    EGL_ALPHA_SIZE,   8, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,

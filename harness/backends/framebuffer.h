@@ -1,6 +1,6 @@
 // The framebuffer object every Mesa backend renders into: RGBA8 colour and 24-bit depth with
 // 8-bit stencil. Window buffers rasterize mirrored relative to FBOs in Mesa, so using an FBO
-// everywhere keeps OSMesa and EGL bit-identical (MESA_NOTES.md "Pixels").
+// everywhere keeps OSMesa and EGL bit-identical (docs/mesa-notes.md "Pixels").
 #pragma once
 
 #include <string>

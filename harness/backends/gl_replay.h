@@ -1,6 +1,6 @@
-// The GL replay every Mesa backend shares (DESIGN.md "The Scene"): a Scene sent through legacy
-// GL calls into an RGBA8 + depth FBO with dithering off, read back with glReadPixels. After the
-// replay glGetError must be GL_NO_ERROR, or the render fails with the error named.
+// The GL replay every Mesa backend shares (docs/architecture.md "The Scene"): a Scene sent through
+// legacy GL calls into an RGBA8 + depth FBO with dithering off, read back with glReadPixels. After
+// the replay glGetError must be GL_NO_ERROR, or the render fails with the error named.
 #pragma once
 
 #include <functional>

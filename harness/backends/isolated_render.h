@@ -1,5 +1,5 @@
 // One render of a case by one backend in a child process, so that a driver crash or an endless
-// shader loop becomes a result (crash, timeout) instead of ending the suite (DESIGN.md
+// shader loop becomes a result (crash, timeout) instead of ending the suite (docs/architecture.md
 // "backends/").
 //
 // What the runner calls, per case x backend:

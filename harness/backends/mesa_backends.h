@@ -1,4 +1,4 @@
-// The backends that render through Mesa (CASE_FORMAT.md "Backends"). Each creates its context
+// The backends that render through Mesa (docs/case-format.md "Backends"). Each creates its context
 // per render, replays the Scene (gl_replay.h) and reports GL_RENDERER and GL_VERSION. They run
 // in the calling process; isolated_render.h runs them in a child process instead.
 #pragma once

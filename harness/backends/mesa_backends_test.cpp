@@ -114,7 +114,7 @@ TEST_CASE("the lit sphere: OSMesa and EGL identical and the GLSL equation within
   const Difference to_gouraud = difference(osmesa, gouraud);
   INFO("glsl-gouraud vs osmesa: " << to_gouraud.pixels << " pixels differ, max " << to_gouraud.max
                                   << " LSB");
-  // Measured: 0 pixels at 32 x 32; MESA_NOTES.md measured 1 pixel by 1 at 256 x 256 (float
+  // Measured: 0 pixels at 32 x 32; docs/mesa-notes.md measured 1 pixel by 1 at 256 x 256 (float
   // evaluation order of Mesa's fixed-function program against the shader's).
   CHECK(to_gouraud.max <= 1);
   CHECK(to_gouraud.pixels <= 2);
@@ -191,7 +191,7 @@ TEST_CASE("user glsl backend names parse into the two shader paths") {
 }
 
 TEST_CASE("softpipe after llvmpipe in one process is refused with the reason and not mislabelled") {
-  // Gallium reads GALLIUM_DRIVER once per process (MESA_NOTES.md): the second driver cannot be
+  // Gallium reads GALLIUM_DRIVER once per process (docs/mesa-notes.md): the second driver cannot be
   // had here, and must not be reported as if it had rendered.
   rendered(*make_osmesa_backend(GalliumDriver::llvmpipe), quad_scene({0, 0, 1}, {1, 1, 1, 1}));
   const RenderResult r =

@@ -74,7 +74,7 @@ ContextOrFailure create_osmesa_context(GalliumDriver driver, int width, int heig
     return context_failure(Kind::not_supported, "libOSMesa lacks OSMesaCreateContextAttribs");
   choose_driver_for_process(driver);
   // GL 2.1 compatibility: llvmpipe answers 4.5 compat and softpipe 3.3 compat, both with every
-  // 2.1 entry point (MESA_NOTES.md); asking for more than softpipe has returns NULL.
+  // 2.1 entry point (docs/mesa-notes.md); asking for more than softpipe has returns NULL.
   const int attribs[] = {OSMESA_FORMAT,
                          OSMESA_RGBA,
                          OSMESA_DEPTH_BITS,

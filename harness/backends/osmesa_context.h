@@ -1,4 +1,4 @@
-// An OSMesa compatibility-profile context (MESA_NOTES.md "Contexts"). Gallium picks its driver
+// An OSMesa compatibility-profile context (docs/mesa-notes.md "Contexts"). Gallium picks its driver
 // from GALLIUM_DRIVER once per process, so the driver asked for here is checked against the
 // GL_RENDERER the context reports, never assumed.
 #pragma once

@@ -1,5 +1,5 @@
 // The CPU reference as a Backend: reference, reference-phong, reference-float,
-// reference-phong-float (CASE_FORMAT.md), with a coverage profile so that the reference can
+// reference-phong-float (docs/case-format.md), with a coverage profile so that the reference can
 // match each Mesa driver's coverage rules (llvmpipe by default, softpipe for osmesa-softpipe).
 #pragma once
 

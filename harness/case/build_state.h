@@ -1,4 +1,4 @@
-// The state keys of CASE_FORMAT.md (light_model, lights, material, enable, shade_model,
+// The state keys of docs/case-format.md (light_model, lights, material, enable, shade_model,
 // front_face, cull_face, color_material, specular_model) onto a FixedFunctionState. Used for the
 // case level and again for each draw's overrides: a mapping merges key by key onto what it
 // overrides; a list (lights, enable) replaces it.

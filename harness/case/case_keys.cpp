@@ -1,4 +1,4 @@
-// The table of every key a case may contain (CASE_FORMAT.md, plus the extensions documented in
+// The table of every key a case may contain (docs/case-format.md, plus the extensions documented in
 // cases/README.md). Ranges GL itself enforces carry the GL error it raises (spec 2.14.1: glLight
 // and glMaterial raise INVALID_VALUE for shininess, spot exponent or cutoff out of range and for
 // negative attenuation; an unknown light name is INVALID_ENUM; glFrustum's near/far must be > 0).

@@ -1,4 +1,4 @@
-// The `expect:` block of a case: what must agree with what, and how closely (CASE_FORMAT.md).
+// The `expect:` block of a case: what must agree with what, and how closely (docs/case-format.md).
 #pragma once
 
 #include <string>

@@ -1,5 +1,5 @@
-// YAML case file -> Scene (CASE_FORMAT.md). Every unstated value takes the GL default; values GL
-// rejects are rejected here with the GL error's name.
+// YAML case file -> Scene (docs/case-format.md). Every unstated value takes the GL default; values
+// GL rejects are rejected here with the GL error's name.
 #pragma once
 
 #include <stdexcept>

@@ -1,5 +1,5 @@
 // The cases `glconform bench` sweeps when none are named: one lit sphere each for 1 light,
-// 8 lights (MESA_NOTES.md's speed table: 8 lights, sphere 32x16) and a Phong highlight, and a
+// 8 lights (docs/mesa-notes.md's speed table: 8 lights, sphere 32x16) and a Phong highlight, and a
 // tessellated plane under a spotlight with all three attenuation factors, so the cost of each
 // feature the reference specialises on (features.h) shows in the sweep.
 #pragma once

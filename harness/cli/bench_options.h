@@ -1,4 +1,5 @@
-// The command line of `glconform bench` (DESIGN.md "Command line"), and of its timing child.
+// The command line of `glconform bench` (docs/architecture.md "Command line"), and of its timing
+// child.
 #pragma once
 
 #include <optional>

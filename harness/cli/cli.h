@@ -1,4 +1,5 @@
-// glconform's command line (DESIGN.md "Command line"): one table of subcommands, one file each.
+// glconform's command line (docs/architecture.md "Command line"): one table of subcommands, one
+// file each.
 #pragma once
 
 #include <string>
@@ -10,7 +11,7 @@ using Args = std::vector<std::string>;  // the arguments after the subcommand's 
 
 int cli_main(int argc, char** argv);
 
-// One per subcommand, each in cmd_<name>.cpp. Exit codes as DESIGN.md's table says.
+// One per subcommand, each in cmd_<name>.cpp. Exit codes as docs/architecture.md's table says.
 int cmd_run(const Args& args);
 int cmd_render(const Args& args);
 int cmd_diff(const Args& args);

@@ -1,7 +1,7 @@
 // glconform bench [CASES...] [--backends A,B] [--repeat N] [--size WxH] [--out DIR]
 //
-// The speed vs accuracy sweep (DESIGN.md: "Users trade speed for accuracy: the tool measures
-// that trade"). Every case is loaded before anything renders, so bad input exits 2 with
+// The speed vs accuracy sweep (docs/architecture.md: "Users trade speed for accuracy: the tool
+// measures that trade"). Every case is loaded before anything renders, so bad input exits 2 with
 // nothing written. Exit 0 when every render succeeded or was not supported here (a backend this
 // machine lacks is reported, not a failure of the sweep); 1 when a render failed, crashed or
 // timed out (shown in the table, left out of the CSV and the plot).

@@ -1,4 +1,5 @@
-// glconform diff A.png B.png: the comparer on two files, with idiff's exit codes (DESIGN.md).
+// glconform diff A.png B.png: the comparer on two files, with idiff's exit codes
+// (docs/architecture.md).
 #include <cstdio>
 #include <exception>
 #include <optional>

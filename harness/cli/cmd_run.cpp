@@ -1,5 +1,5 @@
 // glconform run: plan (load every case first; a bad one exits 2 before anything renders), run,
-// print the summary table and where the report is. Exit 0 / 1 / 2 as DESIGN.md says.
+// print the summary table and where the report is. Exit 0 / 1 / 2 as docs/architecture.md says.
 #include <unistd.h>
 
 #include <cstdio>

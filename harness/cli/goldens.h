@@ -1,7 +1,8 @@
-// Goldens (DESIGN.md "Goldens"): the reference's images of every case, kept under goldens/ and
-// compared exactly. goldens/<case>.png comes from `reference`; goldens/<case>.phong.png from
-// `reference-phong` where the case is lit and smooth-shaded (Phong shading has nothing to add to
-// an unlit or flat case). No GL is involved, so the check runs where Mesa is absent.
+// Goldens (docs/architecture.md "Goldens"): the reference's images of every case, kept under
+// goldens/ and compared exactly. goldens/<case>.png comes from `reference`;
+// goldens/<case>.phong.png from `reference-phong` where the case is lit and smooth-shaded (Phong
+// shading has nothing to add to an unlit or flat case). No GL is involved, so the check runs where
+// Mesa is absent.
 #pragma once
 
 #include <string>

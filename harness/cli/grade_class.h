@@ -1,5 +1,5 @@
-// A class graded against one rubric (DESIGN.md: `glconform grade SUBMISSIONS --rubric R --out
-// DIR [-j N]`): the submissions found, each item's expected image rendered once for everyone,
+// A class graded against one rubric (docs/architecture.md: `glconform grade SUBMISSIONS --rubric R
+// --out DIR [-j N]`): the submissions found, each item's expected image rendered once for everyone,
 // students graded -j at a time, each student's report written as soon as they are graded.
 #pragma once
 

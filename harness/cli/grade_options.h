@@ -1,4 +1,4 @@
-// The command line of `glconform grade` (DESIGN.md "Command line").
+// The command line of `glconform grade` (docs/architecture.md "Command line").
 #pragma once
 
 #include "harness/cli/cli.h"

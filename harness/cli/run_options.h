@@ -1,4 +1,4 @@
-// The command line of `glconform run` (DESIGN.md "Command line").
+// The command line of `glconform run` (docs/architecture.md "Command line").
 #pragma once
 
 #include <string>

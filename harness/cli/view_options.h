@@ -1,4 +1,4 @@
-// The command line of `glconform view` (DESIGN.md "Command line").
+// The command line of `glconform view` (docs/architecture.md "Command line").
 #pragma once
 
 #include <optional>

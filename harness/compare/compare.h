@@ -1,5 +1,5 @@
-// Pure comparison of two images under a per-channel tolerance (DESIGN.md "compare/"), in the
-// manner of dEQP's tcuImageCompare: thresholds in LSB, statistics, an error mask, and a
+// Pure comparison of two images under a per-channel tolerance (docs/architecture.md "compare/"), in
+// the manner of dEQP's tcuImageCompare: thresholds in LSB, statistics, an error mask, and a
 // position-deviation excuse on edge pixels. Nothing here reads or writes files.
 #pragma once
 
@@ -16,7 +16,7 @@ struct Tolerance {
   int edge = 1;       // radius in pixels of the edge excuse; 0 disables it
 };
 
-// One pixel of both images, in GL window coordinates (y up, CASE_FORMAT.md "Images").
+// One pixel of both images, in GL window coordinates (y up, docs/case-format.md "Images").
 struct PixelPair {
   int x = 0;
   int y = 0;

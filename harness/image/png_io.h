@@ -1,6 +1,6 @@
-// PNG reading and writing through OpenImageIO. Files are top row first (CASE_FORMAT.md
+// PNG reading and writing through OpenImageIO. Files are top row first (docs/case-format.md
 // "Images"); Image is in GL window order, so rows are flipped here and nowhere else. Alpha is
-// kept unassociated so bytes round-trip exactly (MESA_NOTES.md "Libraries").
+// kept unassociated so bytes round-trip exactly (docs/mesa-notes.md "Libraries").
 #pragma once
 
 #include <cstdint>

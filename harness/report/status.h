@@ -22,7 +22,7 @@ const char* status_name(Status status);
 // Larger is worse; not_supported and skip rank below pass so they never hide a failure.
 int severity(Status status);
 
-// Whether this status makes `glconform run` exit 1 (DESIGN.md "Command line").
+// Whether this status makes `glconform run` exit 1 (docs/architecture.md "Command line").
 bool fails_run(Status status);
 
 inline constexpr Status kAllStatuses[] = {
