@@ -65,6 +65,7 @@ function(glc_folder_library name)
   endif()
 endfunction()
 
+add_subdirectory(scene)
 add_subdirectory(reference_impl)
 add_subdirectory(harness)
 add_subdirectory(tests)

@@ -1,4 +1,4 @@
-glc_folder_library(glc_reference LINK glm::glm)
+glc_folder_library(glc_reference LINK glc_scene glm::glm)
 
 # Lighting cost against the number of lights; run by hand, not a ctest test.
 add_executable(glc_lighting_bench bench/lighting_bench.cpp)

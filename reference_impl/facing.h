@@ -5,8 +5,8 @@
 
 #include <vector>
 
-#include "reference_impl/state.h"
 #include "reference_impl/viewport.h"
+#include "scene/state.h"
 
 namespace glc {
 

@@ -27,12 +27,6 @@ struct Point {
   RVec4<Real> h;
 };
 
-// A direction: transformed by the upper 3x3 only.
-template <typename Real>
-struct Vector {
-  RVec3<Real> v;
-};
-
 // A surface normal: transformed by the inverse transpose of the upper 3x3.
 template <typename Real>
 struct Normal {
@@ -71,7 +65,6 @@ struct Transform {
   explicit Transform(const RMat4<Real>& matrix) : m(matrix), normal_matrix(RMat3<Real>(matrix)) {}
 
   Point<Real> operator()(const Point<Real>& p) const { return {m * p.h}; }
-  Vector<Real> operator()(const Vector<Real>& d) const { return {RMat3<Real>(m) * d.v}; }
   Normal<Real> operator()(const Normal<Real>& n) const { return normal_matrix(n); }
 };
 

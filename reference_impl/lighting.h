@@ -23,9 +23,9 @@
 #include <array>
 
 #include "reference_impl/geometry.h"
-#include "reference_impl/scene.h"
 #include "reference_impl/shading_interface.h"
 #include "reference_impl/vertex_stage.h"
+#include "scene/scene.h"
 
 namespace glc {
 

@@ -1,8 +1,8 @@
 // Chooses the evaluator of the lighting equation that a draw's features require (lighting.h).
 #pragma once
 
-#include "reference_impl/features.h"
 #include "reference_impl/lighting.h"
+#include "scene/features.h"
 
 namespace glc {
 

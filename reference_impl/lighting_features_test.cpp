@@ -41,7 +41,7 @@ TEST_CASE("features: the light model and enables", "[lighting][features]") {
   d.state.light_model.local_viewer = true;
   d.state.light_model.color_control = ColorControl::separate_specular_color;
   d.state.enable.color_material = true;
-  d.state.specular_model = SpecularModel::reflection;
+  d.specular_model = SpecularModel::reflection;
   const Features f = d.features();
   CHECK(f.two_side);
   CHECK(f.local_viewer);

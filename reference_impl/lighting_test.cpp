@@ -227,7 +227,7 @@ TEST_CASE("separate specular moves specular into the secondary colour", "[lighti
 
 TEST_CASE("the reflection specular model uses R . V", "[lighting]") {
   Draw d = dark_draw();
-  d.state.specular_model = SpecularModel::reflection;
+  d.specular_model = SpecularModel::reflection;
   d.state.lights[0].specular = {1, 1, 1, 1};
   d.state.front_material.specular = {1, 1, 1, 1};
   // VP at 60 degrees from n = (0, 0, 1): R = 2 n (n . VP) - VP = (0, -sin 60, cos 60) and
@@ -249,6 +249,17 @@ TEST_CASE("lighting disabled passes the current colour through", "[lighting]") {
   GLC_CHECK_COLOR(lit.front_primary, Rgba(0.1, 0.2, 0.3, 0.4), 0.0, "2.14 current colour");
   GLC_CHECK_COLOR(lit.back_primary, Rgba(0.1, 0.2, 0.3, 0.4), 0.0, "2.14 current colour");
   GLC_CHECK_COLOR(lit.front_secondary, Rgba(0, 0, 0, 1), 0.0, "6.2 CURRENT_SECONDARY_COLOR");
+}
+
+TEST_CASE("the default state lit by the default light 0 gives the textbook grey", "[defaults]") {
+  // Spec 2.14.1 with every default but GL_LIGHTING and GL_LIGHT0 enabled, n = VP = (0,0,1):
+  // c = a_cm a_cs + d_cm d_cl0 = 0.2 * 0.2 + 0.8 * 1 = 0.84; specular is 0 (s_cm = 0).
+  Draw d;
+  d.state.enable.lighting = true;
+  d.state.lights[0].enabled = true;
+  const LitColors<double> c = test::light_vertex(d, {0, 0, 0}, {0, 0, 1});
+  GLC_CHECK_COLOR(c.front_primary, Rgba(0.84, 0.84, 0.84, 1), kExact, "2.14.1");
+  CHECK_FALSE(c.undefined);
 }
 
 }  // namespace

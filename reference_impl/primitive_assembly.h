@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "reference_impl/coverage_profile.h"
-#include "reference_impl/scene.h"
+#include "scene/scene.h"
 
 namespace glc {
 

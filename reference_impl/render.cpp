@@ -315,30 +315,41 @@ class DrawRenderer {
 template <typename Real>
 Image to_image(const Framebuffer<Real>& fb) {
   Image image(fb.width, fb.height);
-  image.rgba_float.resize(fb.color.size() * 4);
   for (std::size_t i = 0; i < fb.color.size(); ++i)
-    for (int c = 0; c < 4; ++c) {
-      image.rgba8[i * 4 + c] = to_unorm8(fb.color[i][c]);
-      image.rgba_float[i * 4 + c] = static_cast<float>(fb.color[i][c]);
-    }
+    for (int c = 0; c < 4; ++c) image.rgba8[i * 4 + c] = to_unorm8(fb.color[i][c]);
   image.edge_mask = fb.edge;
   image.undefined_mask = fb.undefined;
   return image;
 }
 
 template <typename Real>
-Image render_in(const Scene& scene, const RenderOptions& options) {
+Framebuffer<Real> render_in(const Scene& scene, const RenderOptions& options) {
   Framebuffer<Real> fb(scene, options.coverage);
   for (const Draw& draw : scene.draws) DrawRenderer<Real>(draw, scene, options, fb).run();
-  return to_image(fb);
+  return fb;
+}
+
+template <typename Real>
+std::vector<glm::dvec4> colors_of(const Framebuffer<Real>& fb) {
+  std::vector<glm::dvec4> colors(fb.color.size());
+  for (std::size_t i = 0; i < fb.color.size(); ++i) colors[i] = glm::dvec4(fb.color[i]);
+  return colors;
 }
 
 }  // namespace
 
 Image render(const Scene& scene, const RenderOptions& options) {
   if (scene.width <= 0 || scene.height <= 0) return Image(0, 0);
-  return options.precision == Precision::double_precision ? render_in<double>(scene, options)
-                                                          : render_in<float>(scene, options);
+  return options.precision == Precision::double_precision
+             ? to_image(render_in<double>(scene, options))
+             : to_image(render_in<float>(scene, options));
+}
+
+std::vector<glm::dvec4> render_colors(const Scene& scene, const RenderOptions& options) {
+  if (scene.width <= 0 || scene.height <= 0) return {};
+  return options.precision == Precision::double_precision
+             ? colors_of(render_in<double>(scene, options))
+             : colors_of(render_in<float>(scene, options));
 }
 
 }  // namespace glc

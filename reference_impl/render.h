@@ -1,9 +1,13 @@
 // The reference renderer's entry point: a Scene in, the picture OpenGL 2.1 specifies out.
 #pragma once
 
+#include <vector>
+
+#include <glm/glm.hpp>
+
 #include "reference_impl/coverage_profile.h"
-#include "reference_impl/image.h"
-#include "reference_impl/scene.h"
+#include "scene/image.h"
+#include "scene/scene.h"
 
 namespace glc {
 
@@ -17,5 +21,9 @@ struct RenderOptions {
 };
 
 Image render(const Scene& scene, const RenderOptions& options = {});
+
+// The colour buffer render() converts to 8 bits (spec 2.14.9: already clamped to [0, 1]), in
+// Image::index order, for checks closer than one 8-bit step.
+std::vector<glm::dvec4> render_colors(const Scene& scene, const RenderOptions& options = {});
 
 }  // namespace glc

@@ -37,8 +37,9 @@ Draw draw_of(Primitive p, std::vector<Vertex> vertices) {
 const std::uint8_t* px(const Image& im, int x, int y) {
   return im.pixel(x, y);
 }
-float red_float(const Image& im, int x, int y) {
-  return im.rgba_float[im.index(x, y) * 4];
+// The red of pixel (x, y) before conversion to 8 bits.
+double red_before_rounding(const Scene& s, const RenderOptions& o, int x, int y) {
+  return render_colors(s, o)[static_cast<std::size_t>(y) * s.width + x].r;
 }
 
 // Vertex i's colour: red = 20 (i + 1) / 255, so an 8-bit red names the vertex.
@@ -179,7 +180,7 @@ TEST_CASE("smooth shading is perspective-correct", "[render]") {
     RenderOptions o;
     o.precision = p;
     const Image im = render(s, o);
-    CHECK(red_float(im, 32, 20) == Approx(expected).epsilon(1e-5));
+    CHECK(red_before_rounding(s, o, 32, 20) == Approx(expected).epsilon(1e-5));
     CHECK(px(im, 32, 20)[0] == std::lround(expected * 255));
   }
 }
@@ -355,9 +356,9 @@ TEST_CASE("Gouraud misses a mid-triangle highlight that Phong shows", "[render]"
   double gouraud_expected = 0;
   for (int k = 0; k < 3; ++k) gouraud_expected += bary[k] * lit(tri[k], L, h, 0.2, 0.7);
   RenderOptions o;
-  const double gouraud = red_float(render(s, o), x, y);
+  const double gouraud = red_before_rounding(s, o, x, y);
   o.shading = Shading::phong;
-  const double phong = red_float(render(s, o), x, y);
+  const double phong = red_before_rounding(s, o, x, y);
   INFO("pixel " << x << "," << y << " Gouraud " << gouraud << " (expected " << gouraud_expected
                 << "), Phong " << phong << " (expected " << phong_expected << ")");
   CHECK(gouraud == Approx(gouraud_expected).epsilon(1e-6));
@@ -422,7 +423,7 @@ TEST_CASE("the same scene renders bit-identically twice", "[render]") {
     o.shading = shading;
     const Image a = render(s, o), b = render(s, o);
     CHECK(a.rgba8 == b.rgba8);
-    CHECK(a.rgba_float == b.rgba_float);
+    CHECK(render_colors(s, o) == render_colors(s, o));
     CHECK(a.edge_mask == b.edge_mask);
   }
 }

@@ -6,7 +6,7 @@
 #include <glm/glm.hpp>
 
 #include "reference_impl/geometry.h"
-#include "reference_impl/scene.h"
+#include "scene/scene.h"
 
 namespace glc {
 

@@ -3,8 +3,8 @@
 #pragma once
 
 #include "reference_impl/geometry.h"
-#include "reference_impl/scene.h"
 #include "reference_impl/shading_interface.h"
+#include "scene/scene.h"
 
 namespace glc {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "reference_impl/image.h"
-#include "reference_impl/scene.h"
+#include "scene/image.h"
+#include "scene/scene.h"
 
 namespace glc {
 

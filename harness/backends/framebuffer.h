@@ -6,7 +6,7 @@
 #include <string>
 
 #include "harness/backends/gl_api.h"
-#include "reference_impl/image.h"
+#include "scene/image.h"
 
 namespace glc {
 

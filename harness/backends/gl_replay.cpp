@@ -104,7 +104,7 @@ RenderResult replay_scene(const GlContext& context, const Scene& scene,
 
 std::optional<RenderFailure> fixed_function_limits(const Scene& scene) {
   for (const Draw& d : scene.draws)
-    if (d.state.specular_model == SpecularModel::reflection)
+    if (d.specular_model == SpecularModel::reflection)
       return RenderFailure{RenderFailure::Kind::not_supported,
                            "the scene asks for the reflection-vector specular term; GL 2.1 "
                            "lighting has only the half-vector one (spec 2.14.1)"};

@@ -7,7 +7,7 @@
 
 #include "harness/backends/backend.h"
 #include "harness/backends/gl_context.h"
-#include "reference_impl/scene.h"
+#include "scene/scene.h"
 
 namespace glc {
 

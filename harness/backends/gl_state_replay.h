@@ -6,7 +6,7 @@
 
 #include "harness/backends/backend.h"
 #include "harness/backends/gl_api.h"
-#include "reference_impl/state.h"
+#include "scene/state.h"
 
 namespace glc {
 

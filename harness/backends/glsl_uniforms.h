@@ -3,7 +3,7 @@
 #pragma once
 
 #include "harness/backends/gl_api.h"
-#include "reference_impl/state.h"
+#include "scene/state.h"
 
 namespace glc {
 

@@ -135,7 +135,7 @@ TEST_CASE("a value GL rejects fails the render with the call and the GL error na
 
 TEST_CASE("the reflection-vector specular term is not supported by GL's fixed function") {
   Scene scene = quad_scene({0, 0, 1}, {0.8, 0.8, 0.8, 1});
-  scene.draws[0].state.specular_model = SpecularModel::reflection;
+  scene.draws[0].specular_model = SpecularModel::reflection;
   for (auto& backend : llvmpipe_backends()) {
     const RenderResult r = backend->render(scene);
     INFO(backend->name());

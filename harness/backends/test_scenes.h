@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "reference_impl/scene.h"
+#include "scene/scene.h"
 
 namespace glc::testing {
 

@@ -99,6 +99,8 @@ void append_draws(const YAML::Node& node, const DrawContext& c, std::vector<Draw
   base.modelview = node["transform"] ? apply_transforms(c.view, node["transform"], c.file) : c.view;
   base.state = c.state;
   apply_state_keys(node, c.view, base.state, c.file);
+  base.specular_model = c.specular_model;
+  apply_specular_model(node, base.specular_model);
   const Rgba color = value_or(node, "color", Rgba{1, 1, 1, 1}, vec4_of);
   if (const YAML::Node vertices = node["vertices"]) {
     base.primitive = value_or(node, "primitive", Primitive::triangles,

@@ -8,7 +8,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "harness/case/load_case.h"
-#include "reference_impl/scene.h"
+#include "scene/scene.h"
 
 namespace glc {
 
@@ -17,6 +17,7 @@ struct DrawContext {
   glm::dmat4 view{1.0};  // the modelview before the draw's own transform
   glm::dmat4 projection{1.0};
   FixedFunctionState state;  // the case-level state the draw may override
+  SpecularModel specular_model = SpecularModel::half_vector;  // likewise
   std::vector<CaseWarning>& warnings;
 };
 

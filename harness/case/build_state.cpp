@@ -103,7 +103,10 @@ void apply_state_keys(const YAML::Node& node, const glm::dmat4& view, FixedFunct
     set_enum(n, "face", face_names(), state.color_material.face);
     set_enum(n, "mode", color_material_mode_names(), state.color_material.mode);
   }
-  set_enum(node, "specular_model", specular_model_names(), state.specular_model);
+}
+
+void apply_specular_model(const YAML::Node& node, SpecularModel& model) {
+  set_enum(node, "specular_model", specular_model_names(), model);
 }
 
 }  // namespace glc

@@ -5,7 +5,7 @@
 #include <map>
 #include <string>
 
-#include "reference_impl/scene.h"
+#include "scene/scene.h"
 
 namespace glc {
 

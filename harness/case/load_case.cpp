@@ -52,9 +52,8 @@ void read_framebuffer(const YAML::Node& root, Scene& scene) {
 }
 
 bool any_reflection_specular(const Scene& scene) {
-  return std::any_of(scene.draws.begin(), scene.draws.end(), [](const Draw& d) {
-    return d.state.specular_model == SpecularModel::reflection;
-  });
+  return std::any_of(scene.draws.begin(), scene.draws.end(),
+                     [](const Draw& d) { return d.specular_model == SpecularModel::reflection; });
 }
 
 // Lights without lighting are legal GL and are ignored (spec 2.14.1); in a case they are almost
@@ -76,11 +75,14 @@ Scene build_scene(const YAML::Node& root, const std::string& file,
   Scene scene;
   read_framebuffer(root, scene);
   const double aspect = static_cast<double>(scene.width) / scene.height;
-  DrawContext context{file, glm::dmat4{1.0}, glm::dmat4{1.0}, FixedFunctionState{}, warnings};
+  DrawContext context{
+      file,    glm::dmat4{1.0}, glm::dmat4{1.0}, FixedFunctionState{}, SpecularModel::half_vector,
+      warnings};
   if (const YAML::Node v = root["view"]) context.view = view_matrix(v, file);
   if (const YAML::Node p = root["projection"])
     context.projection = projection_matrix(p, aspect, file);
   apply_state_keys(root, context.view, context.state, file);
+  apply_specular_model(root, context.specular_model);
   for (const YAML::Node& draw : root["draws"]) append_draws(draw, context, scene.draws);
   warn_unlit_lights(root, scene, file, warnings);
   return scene;

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "harness/case/expectations.h"
-#include "reference_impl/scene.h"
+#include "scene/scene.h"
 
 namespace glc {
 

@@ -278,7 +278,7 @@ expect:
   compare: [{expected: reference, actual: "glsl:a.vert,a.frag"}]
 )") + kTriangle);
   CHECK(c.expect.reference_only);
-  CHECK(c.scene.draws[0].state.specular_model == glc::SpecularModel::reflection);
+  CHECK(c.scene.draws[0].specular_model == glc::SpecularModel::reflection);
   CHECK(error_of(std::string("specular_model: reflection\nexpect: {compare: [{actual: osmesa}]}") +
                  kTriangle) ==
         "2:29: backend 'osmesa' cannot render specular_model: reflection (GL uses the half "

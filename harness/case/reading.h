@@ -7,7 +7,7 @@
 #include <yaml-cpp/yaml.h>
 #include <glm/glm.hpp>
 
-#include "reference_impl/state.h"
+#include "scene/state.h"
 
 namespace glc {
 

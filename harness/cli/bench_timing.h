@@ -9,8 +9,8 @@
 
 #include "harness/backends/backend.h"
 #include "harness/cli/bench_options.h"
-#include "reference_impl/image.h"
-#include "reference_impl/scene.h"
+#include "scene/image.h"
+#include "scene/scene.h"
 
 namespace glc {
 

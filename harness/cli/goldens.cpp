@@ -13,7 +13,6 @@ namespace {
 Image colours_only(Image image) {
   image.edge_mask.clear();
   image.undefined_mask.clear();
-  image.rgba_float.clear();
   return image;
 }
 

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "harness/cli/render_args.h"
-#include "reference_impl/image.h"
+#include "scene/image.h"
 
 namespace glc {
 

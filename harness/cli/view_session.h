@@ -9,7 +9,7 @@
 #include <string>
 
 #include "harness/case/load_case.h"
-#include "reference_impl/image.h"
+#include "scene/image.h"
 
 namespace glc {
 

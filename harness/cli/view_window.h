@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "reference_impl/image.h"
+#include "scene/image.h"
 
 struct GLFWwindow;
 

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "reference_impl/image.h"
+#include "scene/image.h"
 
 namespace glc {
 

@@ -6,7 +6,7 @@
 #include <cstdint>
 
 #include "harness/compare/compare.h"
-#include "reference_impl/image.h"
+#include "scene/image.h"
 
 namespace glc {
 

@@ -1,1 +1,1 @@
-glc_folder_library(glc_image LINK glc_reference PkgConfig::OIIO)
+glc_folder_library(glc_image LINK glc_scene PkgConfig::OIIO)

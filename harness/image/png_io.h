@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "reference_impl/image.h"
+#include "scene/image.h"
 
 namespace glc {
 

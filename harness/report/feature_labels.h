@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "reference_impl/features.h"
+#include "scene/features.h"
 
 namespace glc {
 

@@ -7,8 +7,8 @@
 
 #include <glm/glm.hpp>
 
-#include "reference_impl/features.h"
-#include "reference_impl/state.h"
+#include "scene/features.h"
+#include "scene/state.h"
 
 namespace glc {
 
@@ -30,8 +30,11 @@ struct Draw {
   glm::dmat4 modelview{1.0};   // eye_from_object
   glm::dmat4 projection{1.0};  // clip_from_eye
   FixedFunctionState state;
+  // The specular term the draw is to be lit with: GL's half vector unless a case asks for the
+  // reflection form of the courses (state.h). Outside the GL state, since no GL call sets it.
+  SpecularModel specular_model = SpecularModel::half_vector;
 
-  Features features() const { return features_of(state); }
+  Features features() const;
 };
 
 struct Scene {

@@ -20,7 +20,8 @@ enum class FrontFace { ccw, cw };
 enum class ColorMaterialMode { emission, ambient, diffuse, specular, ambient_and_diffuse };
 enum class ColorControl { single_color, separate_specular_color };
 // How the specular term is formed. half_vector is GL's (spec 2.14.1, n . h); reflection is the
-// (r . v)^s form courses teach as the Phong model and many assignment shaders implement.
+// (r . v)^s form courses teach as the Phong model and many assignment shaders implement. Not GL
+// state: a draw carries it (scene.h), and only the reference and users' shaders model it.
 enum class SpecularModel { half_vector, reflection };
 
 // One light source, parameters as specified with glLightfv (spec 2.14.1, table 2.10).
@@ -94,7 +95,6 @@ struct FixedFunctionState {
   ShadeModel shade_model = ShadeModel::smooth;
   FrontFace front_face = FrontFace::ccw;
   Face cull_face = Face::back;
-  SpecularModel specular_model = SpecularModel::half_vector;
 
   // Lights 0..7 with their GL defaults; light 0's diffuse and specular are (1,1,1,1), the
   // others' (0,0,0,1) (spec table 6.10, glLight reference page).

@@ -4,8 +4,8 @@
 // glMaterial, glLightModel, glColorMaterial reference pages.
 #include <catch2/catch.hpp>
 
-#include "reference_impl/lighting_test_scene.h"
-#include "reference_impl/scene.h"
+#include "scene/scene.h"
+#include "scene/spec_check_test.h"
 
 namespace glc {
 namespace {
@@ -77,15 +77,14 @@ TEST_CASE("colour material, enables, shading and facing default to the spec's va
   CHECK(s.color_material.face == Face::front_and_back);                    // 6.2 Lighting
   CHECK(s.color_material.mode == ColorMaterialMode::ambient_and_diffuse);  // 6.2 Lighting
   CHECK_FALSE(s.enable.lighting);                                          // 6.2 Lighting: LIGHTING
-  CHECK_FALSE(s.enable.color_material);                   // 6.2 Lighting: COLOR_MATERIAL
-  CHECK_FALSE(s.enable.normalize);                        // 6.2 Transformation: NORMALIZE
-  CHECK_FALSE(s.enable.rescale_normal);                   // 6.2 Transformation: RESCALE_NORMAL
-  CHECK_FALSE(s.enable.cull_face);                        // 6.2 Rasterization: CULL_FACE
-  CHECK_FALSE(s.enable.depth_test);                       // 6.2 Pixel Operations: DEPTH_TEST
-  CHECK(s.shade_model == ShadeModel::smooth);             // 6.2 Coloring: SHADE_MODEL
-  CHECK(s.front_face == FrontFace::ccw);                  // 6.2 Rasterization: FRONT_FACE
-  CHECK(s.cull_face == Face::back);                       // 6.2 Rasterization: CULL_FACE_MODE
-  CHECK(s.specular_model == SpecularModel::half_vector);  // GL's own equation (2.14.1)
+  CHECK_FALSE(s.enable.color_material);        // 6.2 Lighting: COLOR_MATERIAL
+  CHECK_FALSE(s.enable.normalize);             // 6.2 Transformation: NORMALIZE
+  CHECK_FALSE(s.enable.rescale_normal);        // 6.2 Transformation: RESCALE_NORMAL
+  CHECK_FALSE(s.enable.cull_face);             // 6.2 Rasterization: CULL_FACE
+  CHECK_FALSE(s.enable.depth_test);            // 6.2 Pixel Operations: DEPTH_TEST
+  CHECK(s.shade_model == ShadeModel::smooth);  // 6.2 Coloring: SHADE_MODEL
+  CHECK(s.front_face == FrontFace::ccw);       // 6.2 Rasterization: FRONT_FACE
+  CHECK(s.cull_face == Face::back);            // 6.2 Rasterization: CULL_FACE_MODE
 }
 
 TEST_CASE("a vertex's current normal and colour default to the spec's values", "[defaults]") {
@@ -96,16 +95,10 @@ TEST_CASE("a vertex's current normal and colour default to the spec's values", "
   GLC_CHECK_COLOR(v.position, glm::dvec4(0, 0, 0, 1), 0.0, "2.7: w defaults to 1");
 }
 
-TEST_CASE("the default state lit by the default light 0 gives the textbook grey", "[defaults]") {
-  // Spec 2.14.1 with every default but GL_LIGHTING and GL_LIGHT0 enabled, n = VP = (0,0,1):
-  // c = a_cm a_cs + d_cm d_cl0 = 0.2 * 0.2 + 0.8 * 1 = 0.84; specular is 0 (s_cm = 0).
-  Draw d;
-  d.state.enable.lighting = true;
-  d.state.lights[0].enabled = true;
-  const LitColors<double> c = test::light_vertex(d, {0, 0, 0}, {0, 0, 1});
-  GLC_CHECK_COLOR(c.front_primary, Rgba(0.84, 0.84, 0.84, 1), kExact, "2.14.1");
-  CHECK_FALSE(c.undefined);
-}
-
 }  // namespace
 }  // namespace glc
+
+TEST_CASE("a draw is lit with GL's own specular term unless a case asks otherwise") {
+  CHECK(glc::Draw{}.specular_model == glc::SpecularModel::half_vector);  // spec 2.14.1, n . h
+  CHECK_FALSE(glc::Draw{}.features().reflection_specular);
+}

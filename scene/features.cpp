@@ -1,8 +1,8 @@
-#include "reference_impl/features.h"
+#include "scene/features.h"
 
 #include <bit>
 
-#include "reference_impl/scene.h"
+#include "scene/scene.h"
 
 namespace glc {
 
@@ -61,7 +61,12 @@ Features features_of(const FixedFunctionState& s) {
   f.color_material = s.enable.color_material;
   f.normalize = s.enable.normalize;
   f.rescale_normal = s.enable.rescale_normal;
-  f.reflection_specular = s.specular_model == SpecularModel::reflection;
+  return f;
+}
+
+Features Draw::features() const {
+  Features f = features_of(state);
+  f.reflection_specular = f.lighting && specular_model == SpecularModel::reflection;
   return f;
 }
 

@@ -5,7 +5,7 @@
 
 #include <cstdint>
 
-#include "reference_impl/state.h"
+#include "scene/state.h"
 
 namespace glc {
 
@@ -21,14 +21,12 @@ struct Features {
   bool color_material = false;
   bool normalize = false;
   bool rescale_normal = false;
-  bool reflection_specular = false;  // SpecularModel::reflection
+  bool reflection_specular = false;  // Draw::specular_model is SpecularModel::reflection
   bool flat = false;
   bool cull_face = false;
   bool depth_test = false;
 
   int light_count() const;
-  bool any_spot() const { return spot_lights != 0; }
-  bool any_attenuation() const { return attenuated_lights != 0; }
   Features& operator|=(const Features& other);
 };
 

@@ -1,6 +1,6 @@
 // The one place the GL defaults that differ per light are set (spec table 6.10). Every other
 // default is a member initializer in state.h; state_defaults_test.cpp checks them all.
-#include "reference_impl/state.h"
+#include "scene/state.h"
 
 namespace glc {
 

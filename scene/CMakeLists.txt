@@ -1,0 +1,1 @@
+glc_folder_library(glc_scene LINK glm::glm)
