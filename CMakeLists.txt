@@ -41,9 +41,10 @@ include(CTest)
 include(Catch)
 
 # One library per folder: every *.cpp except *_test.cpp; tests beside the code go into one
-# Catch2 executable per folder.
+# Catch2 executable per folder, which may link more than the library does (TEST_LINK: e.g. the
+# case loader's tests load cases with the real backend catalog's names).
 function(glc_folder_library name)
-  cmake_parse_arguments(ARG "" "" "LINK" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "LINK;TEST_LINK" ${ARGN})
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
   list(FILTER srcs EXCLUDE REGEX "_test\\.cpp$")
   if(srcs)
@@ -58,7 +59,7 @@ function(glc_folder_library name)
   file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
   if(tests)
     add_executable(${name}_test ${tests})
-    target_link_libraries(${name}_test PRIVATE ${name} Catch2::Catch2WithMain)
+    target_link_libraries(${name}_test PRIVATE ${name} ${ARG_TEST_LINK} Catch2::Catch2WithMain)
     target_compile_definitions(${name}_test PRIVATE
       GLC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLC_BINARY_DIR="${PROJECT_BINARY_DIR}")
     catch_discover_tests(${name}_test TEST_PREFIX "${name}: " PROPERTIES LABELS ${name})

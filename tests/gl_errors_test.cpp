@@ -8,6 +8,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "harness/backends/catalog.h"
 #include "harness/backends/osmesa_context.h"
 #include "harness/case/load_case.h"
 
@@ -62,7 +63,7 @@ std::string loader_verdict(const Probe& probe, const fs::path& dir) {
   std::ofstream(file) << probe.yaml_lights
                       << "\nenable: [lighting]\ndraws:\n  - mesh: {grid: {n: 1, size: 2}}\n";
   try {
-    load_case(file.string());
+    load_case(file.string(), "cases", backend_vocabulary());
   } catch (const CaseError& e) {
     for (const char* name : {"GL_INVALID_VALUE", "GL_INVALID_ENUM"})
       if (e.message.find(name) != std::string::npos) return name;

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 #include <set>
 
+#include "harness/backends/catalog.h"
 #include "harness/cli/run_plan.h"
 
 namespace glc {
@@ -49,7 +50,7 @@ TEST_CASE("a case stays in its shard whatever else the suite holds") {
 }
 
 LoadedCase load(const std::string& name) {
-  return load_case(suite_root() + "/" + name + ".yaml", suite_root());
+  return load_case(suite_root() + "/" + name + ".yaml", suite_root(), backend_vocabulary());
 }
 
 TEST_CASE("default comparisons pit every Mesa path against the reference that models it") {

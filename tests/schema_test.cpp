@@ -11,6 +11,7 @@
 #include <yaml-cpp/yaml.h>
 #include <catch2/catch.hpp>
 
+#include "harness/backends/catalog.h"
 #include "harness/case/json_schema.h"
 #include "harness/case/load_case.h"
 #include "harness/case/schema_check.h"
@@ -51,7 +52,7 @@ const std::set<std::string> kBeyondSchema = {
 }  // namespace
 
 TEST_CASE("cases/schema.json is exactly what the loader's key table generates") {
-  const std::string generated = glc::case_json_schema();
+  const std::string generated = glc::case_json_schema(glc::backend_vocabulary());
   if (std::getenv("GLC_UPDATE_SCHEMA")) std::ofstream(kSchemaPath) << generated;
   INFO("regenerate: GLC_UPDATE_SCHEMA=1 build/tests/glc_integration_test \"cases/schema.json*\"");
   CHECK(read_text(kSchemaPath) == generated);
@@ -63,7 +64,8 @@ TEST_CASE("every case under cases/ passes the loader and the schema") {
   REQUIRE_FALSE(cases.empty());
   for (const fs::path& path : cases) {
     INFO(path.string());
-    CHECK_NOTHROW(glc::load_case(path.string(), (kRoot / "cases").string()));
+    CHECK_NOTHROW(
+        glc::load_case(path.string(), (kRoot / "cases").string(), glc::backend_vocabulary()));
     CHECK(glc::schema_violation(YAML::LoadFile(path.string()), schema).value_or("") == "");
   }
 }

@@ -12,6 +12,7 @@
 #include <catch2/catch.hpp>
 
 #include "harness/backends/backend.h"
+#include "harness/backends/catalog.h"
 #include "harness/case/load_case.h"
 #include "harness/cli/view_session.h"
 #include "harness/image/png_io.h"
@@ -165,7 +166,9 @@ TEST_CASE("the view session reloads an edited case and keeps the last good image
   ViewSession session(path.string(), "reference", log.file);
   REQUIRE(session.update());
   const Image first = session.shown();
-  const RenderResult direct = make_backend("reference")->render(load_case(path.string()).scene);
+  const RenderResult direct =
+      make_backend("reference")
+          ->render(load_case(path.string(), "cases", backend_vocabulary()).scene);
   CHECK(first.rgba8 == direct.image->rgba8);
   session.poll_file();
   CHECK_FALSE(session.update());  // nothing changed, nothing rendered

@@ -34,11 +34,4 @@ class Backend {
   virtual RenderResult render(const Scene& scene) = 0;
 };
 
-// Every backend name docs/case-format.md lists, in report order; `glsl:VERT,FRAG` is parsed apart.
-const std::vector<std::string>& known_backend_names();
-
-// nullptr when the name is unknown. Mesa backends render in-process here; isolation in a child
-// process is layered on top by isolated_render.h.
-std::unique_ptr<Backend> make_backend(const std::string& name);
-
 }  // namespace glc

@@ -5,6 +5,7 @@
 #include "harness/backends/glsl_program.h"
 #include "harness/backends/glsl_uniforms.h"
 #include "harness/backends/mesa_backends.h"
+#include "scene/backend_names.h"
 
 namespace glc {
 namespace {
@@ -75,16 +76,8 @@ std::unique_ptr<Backend> make_user_glsl_backend(const std::string& vertex_path,
     }
     return ShaderPair{vertex_path, *vertex, fragment_path, *fragment};
   };
-  return std::make_unique<GlslBackend>("glsl:" + vertex_path + "," + fragment_path, source, false);
-}
-
-std::optional<std::pair<std::string, std::string>> parse_user_glsl_name(const std::string& name) {
-  const std::string prefix = "glsl:";
-  if (name.rfind(prefix, 0) != 0) return std::nullopt;
-  const std::size_t comma = name.find(',', prefix.size());
-  if (comma == std::string::npos || comma == prefix.size() || comma + 1 == name.size())
-    return std::nullopt;
-  return std::pair{name.substr(prefix.size(), comma - prefix.size()), name.substr(comma + 1)};
+  return std::make_unique<GlslBackend>(user_shader_name({vertex_path, fragment_path}), source,
+                                       false);
 }
 
 }  // namespace glc

@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <sstream>
 
+#include "harness/backends/catalog.h"
 #include "harness/backends/child_process.h"
-#include "harness/backends/reference_backend.h"
 #include "harness/backends/render_info.h"
 #include "harness/image/png_io.h"
 #include "harness/image/raw_image.h"
@@ -98,7 +98,8 @@ std::string default_worker_program() {
 }
 
 bool needs_isolation(const std::string& backend) {
-  return !is_reference_backend(backend);
+  const CatalogRow* row = find_backend(backend);
+  return row == nullptr || row->isolated;  // render_isolated refuses an unknown name
 }
 
 std::vector<std::string> child_environment(const std::string& backend,
@@ -110,16 +111,19 @@ std::vector<std::string> child_environment(const std::string& backend,
       continue;
     env.push_back(entry);
   }
-  const bool hardware_egl = backend == "egl" && egl_device.has_value();
-  if (hardware_egl) return env;  // the device chooses the driver
-  env.push_back(backend == "osmesa-softpipe" ? "GALLIUM_DRIVER=softpipe"
-                                             : "GALLIUM_DRIVER=llvmpipe");
-  if (backend == "egl") env.push_back("LIBGL_ALWAYS_SOFTWARE=1");
+  const CatalogRow* row = find_backend(backend);
+  if (row == nullptr || row->gallium_driver.empty()) return env;
+  if (row->takes_egl_device && egl_device.has_value()) return env;  // the device chooses
+  env.push_back("GALLIUM_DRIVER=" + std::string(row->gallium_driver));
+  if (row->software_egl) env.push_back("LIBGL_ALWAYS_SOFTWARE=1");
   return env;
 }
 
 RenderResult render_isolated(const std::string& case_path, const std::string& backend,
                              const IsolationOptions& options) {
+  if (find_backend(backend) == nullptr)
+    return failure(Kind::other,
+                   "unknown backend '" + backend + "' (known: " + known_backend_list() + ")");
   const TempDir dir("glconform-render");
   if (dir.path().empty()) return failure(Kind::other, "cannot make a temporary directory");
   const auto start = std::chrono::steady_clock::now();

@@ -27,7 +27,4 @@ std::unique_ptr<Backend> make_glsl_backend(BuiltinProgram program);
 std::unique_ptr<Backend> make_user_glsl_backend(const std::string& vertex_path,
                                                 const std::string& fragment_path);
 
-// "glsl:a.vert,b.frag" -> {"a.vert", "b.frag"}; nullopt unless the name has that shape.
-std::optional<std::pair<std::string, std::string>> parse_user_glsl_name(const std::string& name);
-
 }  // namespace glc

@@ -181,15 +181,6 @@ TEST_CASE("a user shader pair is rendered and its compile log or missing file re
   CHECK(missing.failure->message == "cannot read shader file 'no/such.frag'");
 }
 
-TEST_CASE("user glsl backend names parse into the two shader paths") {
-  CHECK(parse_user_glsl_name("glsl:a.vert,b.frag") ==
-        std::pair<std::string, std::string>{"a.vert", "b.frag"});
-  CHECK_FALSE(parse_user_glsl_name("glsl:a.vert"));
-  CHECK_FALSE(parse_user_glsl_name("glsl:,b.frag"));
-  CHECK_FALSE(parse_user_glsl_name("glsl:a.vert,"));
-  CHECK_FALSE(parse_user_glsl_name("glsl-phong"));
-}
-
 TEST_CASE("softpipe after llvmpipe in one process is refused with the reason and not mislabelled") {
   // Gallium reads GALLIUM_DRIVER once per process (docs/mesa-notes.md): the second driver cannot be
   // had here, and must not be reported as if it had rendered.

@@ -62,10 +62,6 @@ class ReferenceBackend : public Backend {
 
 }  // namespace
 
-bool is_reference_backend(const std::string& name) {
-  return find_variant(name) != nullptr;
-}
-
 std::unique_ptr<Backend> make_reference_backend(const std::string& name, CoverageProfile profile) {
   const ReferenceVariant* variant = find_variant(name);
   if (!variant) return nullptr;

@@ -11,9 +11,7 @@
 
 namespace glc {
 
-bool is_reference_backend(const std::string& name);
-
-// nullptr unless is_reference_backend(name).
+// nullptr unless `name` is one of the four reference variants.
 std::unique_ptr<Backend> make_reference_backend(
     const std::string& name, CoverageProfile profile = CoverageProfile::llvmpipe());
 

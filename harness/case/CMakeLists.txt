@@ -1,2 +1,2 @@
-# The loader checks backend names in `expect:` against the backend registry.
-glc_folder_library(glc_case LINK glc_reference glc_backends glc_text yaml-cpp)
+# The loader knows backends only as the names it is given (scene/backend_names.h).
+glc_folder_library(glc_case LINK glc_scene glc_text yaml-cpp TEST_LINK glc_backends)

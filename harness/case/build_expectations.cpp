@@ -1,13 +1,8 @@
 #include "harness/case/build_expectations.h"
 
-#include "harness/backends/reference_backend.h"
 #include "harness/case/reading.h"
 
 namespace glc {
-
-bool renders_reflection_specular(const std::string& backend) {
-  return is_reference_backend(backend) || backend.rfind("glsl:", 0) == 0;
-}
 
 namespace {
 
@@ -15,17 +10,19 @@ std::string text_or(const YAML::Node& n, const char* key, std::string fallback) 
   return n[key] ? n[key].Scalar() : fallback;
 }
 
-void check_renders_reflection(const YAML::Node& n, const char* key, const std::string& file) {
-  if (!n[key] || renders_reflection_specular(n[key].Scalar())) return;
+void check_renders_reflection(const YAML::Node& n, const char* key, const std::string& file,
+                              const BackendVocabulary& backends) {
+  if (!n[key] || backends.renders_reflection(n[key].Scalar())) return;
   fail_at(file, n[key],
           "backend '" + n[key].Scalar() + "' " + kReflectionNotSupported +
               "; compare reference backends or a user's shaders (glsl:VERT,FRAG)");
 }
 
-Comparison comparison_from(const YAML::Node& n, bool reference_only, const std::string& file) {
+Comparison comparison_from(const YAML::Node& n, bool reference_only, const std::string& file,
+                           const BackendVocabulary& backends) {
   if (reference_only) {
-    check_renders_reflection(n, "expected", file);
-    check_renders_reflection(n, "actual", file);
+    check_renders_reflection(n, "expected", file, backends);
+    check_renders_reflection(n, "actual", file, backends);
   }
   Comparison c;
   c.expected = text_or(n, "expected", c.expected);
@@ -38,13 +35,14 @@ Comparison comparison_from(const YAML::Node& n, bool reference_only, const std::
 }  // namespace
 
 Expectations build_expectations(const YAML::Node& expect, bool reference_only,
-                                const std::string& file) {
+                                const std::string& file, const BackendVocabulary& backends) {
   Expectations e;
   e.reference_only = reference_only;
   if (!expect) return e;
   if (const YAML::Node list = expect["compare"]) {
     e.explicit_compare = true;
-    for (const YAML::Node& n : list) e.compare.push_back(comparison_from(n, reference_only, file));
+    for (const YAML::Node& n : list)
+      e.compare.push_back(comparison_from(n, reference_only, file, backends));
   }
   if (const YAML::Node list = expect["known_deviations"])
     for (const YAML::Node& n : list)

@@ -6,12 +6,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include "harness/case/expectations.h"
+#include "scene/backend_names.h"
 
 namespace glc {
 
 // reference_only: some draw uses specular_model: reflection; comparisons naming a backend that
-// cannot render it are refused.
+// cannot render it (as `backends` says) are refused.
 Expectations build_expectations(const YAML::Node& expect, bool reference_only,
-                                const std::string& file);
+                                const std::string& file, const BackendVocabulary& backends);
 
 }  // namespace glc

@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "harness/backends/catalog.h"
 #include "harness/case/load_case.h"
 
 namespace fs = std::filesystem;
@@ -21,7 +22,7 @@ TEST_CASE("every bad case is rejected with its expected FILE:LINE:COL: message")
     INFO(path);
     REQUIRE_FALSE(expected.empty());
     try {
-      glc::load_case(path);
+      glc::load_case(path, "cases", glc::backend_vocabulary());
       FAIL("loaded without an error");
     } catch (const glc::CaseError& e) {
       CHECK(e.what() == expected);

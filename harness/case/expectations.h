@@ -30,11 +30,4 @@ struct Expectations {
   bool reference_only = false;
 };
 
-// Whether `backend` can render a case whose expectations say reference_only.
-bool renders_reflection_specular(const std::string& backend);
-
-// Why a backend for which renders_reflection_specular is false cannot render such a case.
-inline constexpr const char* kReflectionNotSupported =
-    "cannot render specular_model: reflection (GL uses the half vector, spec 2.14.1)";
-
 }  // namespace glc

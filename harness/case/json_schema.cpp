@@ -1,13 +1,13 @@
 #include "harness/case/json_schema.h"
 
-#include "harness/backends/backend.h"
 #include "harness/case/json_writer.h"
 #include "harness/case/key_spec.h"
+#include "scene/backend_names.h"
 
 namespace glc {
 namespace {
 
-Json schema_of(const Spec& spec);
+Json schema_of(const Spec& spec, const BackendVocabulary& backends);
 
 Json with_description(Json j, const Spec& spec) {
   if (!spec.doc.empty()) j.set("description", Json::string(spec.doc));
@@ -38,12 +38,12 @@ Json number_schema(const Spec& spec) {
   return with_description(std::move(j), spec);
 }
 
-Json string_schema(const Spec& spec) {
+Json string_schema(const Spec& spec, const BackendVocabulary& backends) {
   Json j = Json::object();
   j.set("type", Json::string("string"));
   if (spec.backend_name) {
     Json named = Json::object();
-    named.set("enum", strings(known_backend_names()));
+    named.set("enum", strings(backends.names));
     Json shader_pair = Json::object();
     shader_pair.set("pattern", Json::string("^glsl:[^,]+,[^,]+$"));
     j.set("anyOf", Json::array().push(std::move(named)).push(std::move(shader_pair)));
@@ -51,20 +51,20 @@ Json string_schema(const Spec& spec) {
   return with_description(std::move(j), spec);
 }
 
-Json array_schema(const Spec& spec) {
+Json array_schema(const Spec& spec, const BackendVocabulary& backends) {
   Json j = Json::object();
   j.set("type", Json::string("array"));
-  j.set("items", schema_of(spec.element.front()));
+  j.set("items", schema_of(spec.element.front(), backends));
   if (spec.min_length > 0) j.set("minItems", Json::number(spec.min_length));
   if (spec.kind == Kind::vector) j.set("maxItems", Json::number(spec.max_length));
   return with_description(std::move(j), spec);
 }
 
-Json object_schema(const Spec& spec) {
+Json object_schema(const Spec& spec, const BackendVocabulary& backends) {
   Json properties = Json::object();
   std::vector<std::string> required;
   for (const Field& f : spec.fields) {
-    properties.set(f.name, schema_of(f.spec));
+    properties.set(f.name, schema_of(f.spec, backends));
     if (f.required) required.push_back(f.name);
   }
   Json j = Json::object();
@@ -84,7 +84,7 @@ Json object_schema(const Spec& spec) {
   return with_description(std::move(j), spec);
 }
 
-Json schema_of(const Spec& spec) {
+Json schema_of(const Spec& spec, const BackendVocabulary& backends) {
   switch (spec.kind) {
     case Kind::number:
     case Kind::integer:
@@ -95,7 +95,7 @@ Json schema_of(const Spec& spec) {
       return with_description(std::move(j), spec);
     }
     case Kind::string:
-      return string_schema(spec);
+      return string_schema(spec, backends);
     case Kind::enumeration: {
       Json j = Json::object();
       j.set("enum", strings(spec.values));
@@ -103,13 +103,14 @@ Json schema_of(const Spec& spec) {
     }
     case Kind::vector:
     case Kind::list:
-      return array_schema(spec);
+      return array_schema(spec, backends);
     case Kind::object:
-      return object_schema(spec);
+      return object_schema(spec, backends);
     case Kind::shape: {
       Json j = Json::object();
-      j.set("oneOf",
-            Json::array().push(schema_of(spec.element[0])).push(schema_of(spec.element[1])));
+      j.set("oneOf", Json::array()
+                         .push(schema_of(spec.element[0], backends))
+                         .push(schema_of(spec.element[1], backends)));
       return with_description(std::move(j), spec);
     }
   }
@@ -118,11 +119,11 @@ Json schema_of(const Spec& spec) {
 
 }  // namespace
 
-std::string case_json_schema() {
+std::string case_json_schema(const BackendVocabulary& backends) {
   Json root = Json::object();
   root.set("$schema", Json::string("http://json-schema.org/draft-07/schema#"));
   root.set("title", Json::string("glconform case"));
-  const Json spec = schema_of(case_spec());
+  const Json spec = schema_of(case_spec(), backends);
   for (const auto& [key, value] : spec.members()) root.set(key, value);
   return root.dump() + "\n";
 }

@@ -5,9 +5,11 @@
 
 #include <string>
 
+#include "scene/backend_names.h"
+
 namespace glc {
 
-// The exact text of cases/schema.json.
-std::string case_json_schema();
+// The exact text of cases/schema.json; backend names are those of `backends` (the catalog's).
+std::string case_json_schema(const BackendVocabulary& backends);
 
 }  // namespace glc

@@ -90,9 +90,10 @@ Scene build_scene(const YAML::Node& root, const std::string& file,
 
 }  // namespace
 
-LoadedCase load_case(const std::string& path, const std::string& cases_root) {
+LoadedCase load_case(const std::string& path, const std::string& cases_root,
+                     const BackendVocabulary& backends) {
   const YAML::Node root = read_case_yaml(path);
-  validate_node(root, case_spec(), path);
+  validate_node(root, case_spec(), path, backends);
   LoadedCase c;
   c.path = path;
   c.name = case_name(path, cases_root);
@@ -100,7 +101,7 @@ LoadedCase load_case(const std::string& path, const std::string& cases_root) {
   c.tags = case_tags(c.name, root["tags"]);
   c.scene = build_scene(root, path, c.warnings);
   c.scene.name = c.name;
-  c.expect = build_expectations(root["expect"], any_reflection_specular(c.scene), path);
+  c.expect = build_expectations(root["expect"], any_reflection_specular(c.scene), path, backends);
   return c;
 }
 

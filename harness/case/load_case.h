@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "harness/case/expectations.h"
+#include "scene/backend_names.h"
 #include "scene/scene.h"
 
 namespace glc {
@@ -38,7 +39,9 @@ struct LoadedCase {
   std::vector<CaseWarning> warnings;
 };
 
-// cases_root is used to derive the name; a file outside it is named by its stem.
-LoadedCase load_case(const std::string& path, const std::string& cases_root = "cases");
+// cases_root is used to derive the name; a file outside it is named by its stem. Backend names
+// in `expect:` are checked against `backends` (the catalog's, harness/backends/catalog.h).
+LoadedCase load_case(const std::string& path, const std::string& cases_root,
+                     const BackendVocabulary& backends);
 
 }  // namespace glc

@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "harness/backends/catalog.h"
 #include "harness/case/load_case.h"
 
 namespace {
@@ -18,7 +19,7 @@ glc::LoadedCase load_text(const std::string& text, const std::string& file = "in
   std::filesystem::create_directories(dir);
   const std::filesystem::path path = dir / file;
   std::ofstream(path) << text;
-  return glc::load_case(path.string(), dir.string());
+  return glc::load_case(path.string(), dir.string(), glc::backend_vocabulary());
 }
 
 std::string error_of(const std::string& text) {
@@ -243,11 +244,11 @@ TEST_CASE("the name is the path under the cases root; tags start with the folder
   std::filesystem::create_directories(root / "spot");
   const std::filesystem::path path = root / "spot" / "edge.yaml";
   std::ofstream(path) << "tags: [cone, spot]\n" << kTriangle;
-  const glc::LoadedCase c = glc::load_case(path.string(), root.string());
+  const glc::LoadedCase c = glc::load_case(path.string(), root.string(), glc::backend_vocabulary());
   CHECK(c.name == "spot/edge");
   CHECK(c.scene.name == "spot/edge");
   CHECK(c.tags == std::vector<std::string>{"spot", "cone"});
-  CHECK(glc::load_case(path.string(), "/nonexistent").name == "edge");
+  CHECK(glc::load_case(path.string(), "/nonexistent", glc::backend_vocabulary()).name == "edge");
 }
 
 TEST_CASE("expect: comparisons, deviations and requirements are read") {

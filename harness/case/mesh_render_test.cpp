@@ -7,6 +7,7 @@
 #include <unistd.h>
 #include <catch2/catch.hpp>
 
+#include "harness/backends/catalog.h"
 #include "harness/case/load_case.h"
 #include "reference_impl/render.h"
 
@@ -37,7 +38,8 @@ int red_at(const std::string& text, int x = 16, int y = 16) {
   const std::filesystem::path path = std::filesystem::temp_directory_path() /
                                      ("glc_mesh_render_test." + std::to_string(getpid()) + ".yaml");
   std::ofstream(path) << text;
-  const glc::Image image = glc::render(glc::load_case(path.string()).scene);
+  const glc::Image image =
+      glc::render(glc::load_case(path.string(), "cases", glc::backend_vocabulary()).scene);
   return image.pixel(x, y)[0];
 }
 

@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include "harness/backends/backend.h"
+#include "harness/backends/catalog.h"
 #include "harness/backends/reference_backend.h"
 #include "harness/case/load_case.h"
 #include "reference_impl/render.h"
@@ -27,7 +28,7 @@ enable: [lighting, depth_test]
 draws:
   - mesh: {sphere: {slices: 12, stacks: 6}}
 )";
-  return glc::load_case(path.string()).scene;
+  return glc::load_case(path.string(), "cases", glc::backend_vocabulary()).scene;
 }
 
 int max_difference(const glc::Image& a, const glc::Image& b) {
@@ -59,7 +60,7 @@ TEST_CASE("each reference backend renders what glc::render gives for its options
   };
   for (const Expected& v : variants) {
     INFO(v.name);
-    CHECK(glc::is_reference_backend(v.name));
+    CHECK(glc::find_backend(v.name)->kind == glc::BackendKind::reference);
     const std::unique_ptr<glc::Backend> backend = glc::make_backend(v.name);
     REQUIRE(backend);
     CHECK(backend->name() == v.name);
@@ -72,7 +73,7 @@ TEST_CASE("each reference backend renders what glc::render gives for its options
     options.shading = v.shading;
     CHECK(result.image->rgba8 == glc::render(scene, options).rgba8);
   }
-  CHECK_FALSE(glc::is_reference_backend("osmesa"));
+  CHECK(glc::find_backend("osmesa")->kind != glc::BackendKind::reference);
   CHECK(glc::make_reference_backend("osmesa") == nullptr);
 }
 

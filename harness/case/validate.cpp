@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include "harness/backends/backend.h"
 #include "harness/case/load_case.h"
 #include "harness/case/nearest.h"
 #include "harness/case/scalars.h"
@@ -21,6 +20,7 @@ namespace {
 // value has no useful mark of its own: yaml-cpp places it at the next token).
 struct Context {
   const std::string& file;
+  const BackendVocabulary& backends;  // what a backend name may be
   std::string label;
   YAML::Node key;
 };
@@ -57,23 +57,12 @@ void check_boolean(const YAML::Node& node, const Context& c) {
     fail_at(c, node, c.label + " must be true or false, got " + describe_node(node));
 }
 
-bool is_user_shader_pair(const std::string& name) {
-  const std::string prefix = "glsl:";
-  if (name.rfind(prefix, 0) != 0) return false;
-  const std::string pair = name.substr(prefix.size());
-  const std::size_t comma = pair.find(',');
-  return comma != std::string::npos && comma > 0 && comma + 1 < pair.size() &&
-         pair.find(',', comma + 1) == std::string::npos;
-}
-
 void check_backend(const YAML::Node& node, const Context& c) {
   const std::string name = node.Scalar();
-  const std::vector<std::string>& known = known_backend_names();
-  if (std::find(known.begin(), known.end(), name) != known.end()) return;
-  if (is_user_shader_pair(name)) return;
-  if (name.rfind("glsl:", 0) == 0)
+  if (c.backends.knows(name)) return;
+  if (name.starts_with(kUserShaderPrefix))
     fail_at(c, node, c.label + " '" + name + "' must be glsl:VERTEX_FILE,FRAGMENT_FILE");
-  fail_at(c, node, "unknown backend '" + name + "'" + suggestion(name, known));
+  fail_at(c, node, "unknown backend '" + name + "'" + suggestion(name, c.backends.names));
 }
 
 void check_string(const YAML::Node& node, const Spec& spec, const Context& c) {
@@ -113,7 +102,7 @@ void check_vector(const YAML::Node& node, const Spec& spec, const Context& c) {
     const Spec& element = spec.element.front();
     const std::string label =
         element.label.empty() ? c.label + "[" + std::to_string(i) + "]" : element.label;
-    check(node[i], element, Context{c.file, label, c.key});
+    check(node[i], element, Context{c.file, c.backends, label, c.key});
   }
 }
 
@@ -123,7 +112,7 @@ void check_list(const YAML::Node& node, const Spec& spec, const Context& c) {
     fail_at(c, node, c.label + " must not be empty");
   for (std::size_t i = 0; i < node.size(); ++i)
     check(node[i], spec.element.front(),
-          Context{c.file, c.label + "[" + std::to_string(i) + "]", c.key});
+          Context{c.file, c.backends, c.label + "[" + std::to_string(i) + "]", c.key});
 }
 
 std::vector<std::string> field_names(const Spec& spec) {
@@ -177,7 +166,7 @@ void check_object(const YAML::Node& node, const Spec& spec, const Context& c) {
                       "unknown key '" + key + "'" + suggestion(key, field_names(spec)));
     }
     const std::string label = field->spec.label.empty() ? key : field->spec.label;
-    check(entry.second, field->spec, Context{c.file, label, entry.first});
+    check(entry.second, field->spec, Context{c.file, c.backends, label, entry.first});
   }
   for (const Field& f : spec.fields)
     if (f.required && !node[f.name])
@@ -215,14 +204,15 @@ void check(const YAML::Node& node, const Spec& spec, const Context& c) {
 
 }  // namespace
 
-void validate_node(const YAML::Node& node, const Spec& spec, const std::string& file) {
+void validate_node(const YAML::Node& node, const Spec& spec, const std::string& file,
+                   const BackendVocabulary& backends) {
   if (!node.IsMap()) {
     const Location l = location_of(node);
     throw CaseError(file, l.line, l.column,
                     "a case must be a mapping of keys (description, projection, draws, ...), got " +
                         describe_node(node));
   }
-  check(node, spec, Context{file, "case", YAML::Node()});
+  check(node, spec, Context{file, backends, "case", YAML::Node()});
 }
 
 }  // namespace glc

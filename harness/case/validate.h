@@ -8,10 +8,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include "harness/case/key_spec.h"
+#include "scene/backend_names.h"
 
 namespace glc {
 
-void validate_node(const YAML::Node& node, const Spec& spec, const std::string& file);
+// Backend names are checked against `backends`.
+void validate_node(const YAML::Node& node, const Spec& spec, const std::string& file,
+                   const BackendVocabulary& backends);
 
 // The YAML mark as 1-based line and column (yaml-cpp's are 0-based).
 struct Location {

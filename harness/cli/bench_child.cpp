@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "harness/backends/catalog.h"
 #include "harness/backends/child_process.h"
 #include "harness/backends/isolated_render.h"
 #include "harness/backends/render_info.h"
@@ -103,7 +104,7 @@ int bench_worker(const Args& args) {
   LoadedCase loaded;
   try {
     w = parse_bench_worker_args(args);
-    loaded = load_case(w.case_path);
+    loaded = load_case(w.case_path, "cases", backend_vocabulary());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "glconform bench --worker: %s\n", e.what());
     return 2;

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "harness/backends/catalog.h"
 #include "harness/backends/render_info.h"
 #include "harness/text/escape.h"
 

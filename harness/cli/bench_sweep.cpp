@@ -2,18 +2,13 @@
 
 #include <map>
 
+#include "harness/backends/catalog.h"
 #include "harness/backends/isolated_render.h"
-#include "harness/backends/reference_backend.h"
 #include "harness/backends/render_info.h"
 #include "harness/cli/bench_child.h"
 
 namespace glc {
 namespace {
-
-bool is_phong(const std::string& backend) {
-  return backend == "reference-phong" || backend == "reference-phong-float" ||
-         backend == "glsl-phong";
-}
 
 CoverageProfile coverage_of(const RenderVariant& v) {
   return v.softpipe_coverage ? CoverageProfile::softpipe() : CoverageProfile::llvmpipe();
@@ -21,9 +16,9 @@ CoverageProfile coverage_of(const RenderVariant& v) {
 
 TimedRender time_backend(const LoadedCase& loaded, const Scene& scene, const std::string& backend,
                          const BenchOptions& options) {
-  if (loaded.expect.reference_only && !renders_reflection_specular(backend)) {
+  if (std::optional<std::string> why = cannot_render(backend, loaded.expect.reference_only)) {
     TimedRender refused;
-    refused.failure = RenderFailure{RenderFailure::Kind::not_supported, kReflectionNotSupported};
+    refused.failure = RenderFailure{RenderFailure::Kind::not_supported, *why};
     return refused;
   }
   if (needs_isolation(backend))
@@ -42,7 +37,7 @@ class ReferenceImages {
   const Image& get(const RenderVariant& v) {
     auto it = images_.find(v.label());
     if (it != images_.end()) return it->second;
-    RenderResult r = make_reference_backend(v.backend, coverage_of(v))->render(scene_);
+    RenderResult r = make_backend(BackendRequest{v.backend, coverage_of(v)})->render(scene_);
     if (r.failure) throw std::runtime_error(v.label() + ": " + r.failure->message);
     return images_.emplace(v.label(), std::move(*r.image)).first->second;
   }
@@ -80,7 +75,8 @@ BenchRow make_row(const std::string& backend, const TimedRender& timed,
 }  // namespace
 
 RenderVariant accuracy_reference_for(const std::string& backend) {
-  return {is_phong(backend) ? "reference-phong" : "reference", backend == "osmesa-softpipe"};
+  const ModellingReference m = modelling_reference(backend);
+  return {m.backend, m.softpipe_coverage};
 }
 
 BenchCase bench_case(const LoadedCase& loaded, const BenchOptions& options, std::FILE* progress) {

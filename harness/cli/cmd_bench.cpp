@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "harness/backends/catalog.h"
 #include "harness/case/load_case.h"
 #include "harness/cli/bench_cases.h"
 #include "harness/cli/bench_child.h"
@@ -38,7 +39,8 @@ std::vector<LoadedCase> load_cases(BenchOptions& options) {
   }
   if (files.empty()) throw std::invalid_argument("no case file found");
   std::vector<LoadedCase> loaded;
-  for (const std::string& f : files) loaded.push_back(load_case(f, options.cases_root));
+  for (const std::string& f : files)
+    loaded.push_back(load_case(f, options.cases_root, backend_vocabulary()));
   return loaded;
 }
 

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "harness/backends/catalog.h"
 #include "harness/cli/cli.h"
 #include "harness/cli/goldens.h"
 #include "harness/cli/run_plan.h"
@@ -57,7 +58,7 @@ bool running_in_ci() {
 std::vector<GoldenCheck> check_all(const GoldenOptions& o) {
   std::vector<GoldenCheck> checks;
   for (const std::string& file : discover_case_files(o.paths)) {
-    const LoadedCase loaded = load_case(file, o.cases_root);
+    const LoadedCase loaded = load_case(file, o.cases_root, backend_vocabulary());
     for (const GoldenTarget& t : golden_targets(loaded, o.goldens_dir))
       checks.push_back(check_golden(loaded, t));
   }

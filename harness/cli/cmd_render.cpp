@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <string>
 
+#include "harness/backends/catalog.h"
 #include "harness/backends/render_info.h"
 #include "harness/case/load_case.h"
 #include "harness/cli/cli.h"
@@ -62,7 +63,7 @@ int cmd_render(const Args& argv) {
   if (args.worker) return render_worker(args, write_by_extension);
   LoadedCase loaded;
   try {
-    loaded = load_case(args.case_path);
+    loaded = load_case(args.case_path, "cases", backend_vocabulary());
   } catch (const CaseError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kBadInput;

@@ -11,7 +11,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "harness/backends/backend.h"
+#include "harness/backends/catalog.h"
 #include "harness/cli/cli.h"
 #include "harness/cli/view_options.h"
 #include "harness/cli/view_session.h"

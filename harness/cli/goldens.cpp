@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "harness/backends/reference_backend.h"
+#include "harness/backends/catalog.h"
 #include "harness/image/png_io.h"
 #include "harness/report/stats_text.h"
 
@@ -17,7 +17,7 @@ Image colours_only(Image image) {
 }
 
 Image render_reference(const LoadedCase& loaded, const std::string& backend) {
-  RenderResult r = make_reference_backend(backend)->render(loaded.scene);
+  RenderResult r = make_backend(backend)->render(loaded.scene);
   if (!r.image) throw std::runtime_error(backend + ": " + r.failure->message);
   return colours_only(std::move(*r.image));
 }

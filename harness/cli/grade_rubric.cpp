@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "harness/backends/backend.h"
+#include "harness/backends/catalog.h"
 #include "harness/case/key_spec.h"
 #include "harness/case/reading.h"
 #include "harness/case/validate.h"
@@ -121,7 +122,7 @@ class ItemReader {
     const std::vector<Found> cases = item["case"] ? std::vector<Found>{find_case(at)} : folder(at);
     for (const Found& c : cases) {
       RubricItem r = base;
-      r.loaded = load_case(c.path.string(), c.root.string());
+      r.loaded = load_case(c.path.string(), c.root.string(), backend_vocabulary());
       r.points = points / static_cast<double>(cases.size());
       check(r, at, expected_node ? expected_node : at);
       rubric.items.push_back(std::move(r));
@@ -162,7 +163,7 @@ class ItemReader {
   }
 
   void check(const RubricItem& r, const YAML::Node& case_node, const YAML::Node& expected_node) {
-    if (r.loaded.expect.reference_only && !renders_reflection_specular(r.expected))
+    if (cannot_render(r.expected, r.loaded.expect.reference_only))
       fail_at(file_, expected_node,
               "case '" + r.loaded.name + "' uses specular_model: reflection, which " + r.expected +
                   " cannot render; expect a reference backend");
@@ -195,7 +196,7 @@ Rubric load_rubric(const std::string& path, const std::string& cases_root) {
     throw CaseError(path, l.line, l.column,
                     "a rubric must be a mapping of keys (title, shaders, items, ...)");
   }
-  validate_node(root, rubric_spec(), path);
+  validate_node(root, rubric_spec(), path, backend_vocabulary());
   require_keys(root, path);
   Rubric rubric;
   rubric.path = path;

@@ -136,15 +136,15 @@ class ItemJudge {
   ItemGrade grade_;
 };
 
-// The student's shaders at paths a backend name can carry: glsl:VERT,FRAG splits at the first
-// comma, so a vertex shader path holding one (a folder named "Smith, Jo") is copied first, under
-// the rubric's file names, to a private folder removed afterwards.
+// The student's shaders at paths a backend name can carry: glsl:VERT,FRAG has exactly one comma
+// (scene/backend_names.h), so paths holding one (a folder named "Smith, Jo") are copied first,
+// under the rubric's file names, to a private folder removed afterwards.
 class ShaderPaths {
  public:
   ShaderPaths(const Rubric& rubric, const Submission& s)
       : vertex_((s.folder / rubric.vertex_shader).string()),
         fragment_((s.folder / rubric.fragment_shader).string()) {
-    if (vertex_.find(',') == std::string::npos) return;
+    if (vertex_.find(',') == std::string::npos && fragment_.find(',') == std::string::npos) return;
     copy_.emplace("glconform-grade");
     if (copy_->path().empty())
       throw std::runtime_error("cannot make a temporary folder for " + s.student + "'s shaders");
@@ -154,7 +154,7 @@ class ShaderPaths {
   ShaderPaths(const ShaderPaths&) = delete;
   ShaderPaths& operator=(const ShaderPaths&) = delete;
 
-  std::string backend() const { return "glsl:" + vertex_ + "," + fragment_; }
+  std::string backend() const { return user_shader_name({vertex_, fragment_}); }
 
  private:
   std::string copy_into(const std::string& from, const std::string& name) const {
@@ -200,7 +200,7 @@ StudentGrade grade_student(const Rubric& rubric, const std::vector<RenderResult>
   StudentGrade g;
   g.student = submission.student;
   g.max_points = rubric.max_points();
-  const std::string label = "glsl:" + rubric.vertex_shader + "," + rubric.fragment_shader;
+  const std::string label = user_shader_name({rubric.vertex_shader, rubric.fragment_shader});
   const std::string missing = missing_files(rubric, submission);
   if (!missing.empty()) set_status(g, GradeStatus::missing, missing);
   // A program that does not compile fails the same way on every case: compiled once.

@@ -2,8 +2,6 @@
 
 #include <type_traits>
 
-#include "harness/backends/mesa_backends.h"
-
 namespace glc {
 namespace {
 
@@ -64,16 +62,10 @@ std::string parse_render_args(const Args& args, RenderArgs& out) {
   return "";
 }
 
-std::string known_backend_list() {
-  std::string names;
-  for (const std::string& n : known_backend_names()) names += (names.empty() ? "" : ", ") + n;
-  return names + ", glsl:VERT,FRAG";
-}
-
 std::unique_ptr<Backend> backend_for(const RenderArgs& args) {
-  if (args.backend == "egl" && args.isolation.egl_device)
-    return make_egl_backend(args.isolation.egl_device);
-  return make_backend(args.backend);
+  BackendRequest request{args.backend};
+  request.egl_device = args.isolation.egl_device;
+  return make_backend(request);
 }
 
 }  // namespace glc

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "harness/backends/backend.h"
+#include "harness/backends/catalog.h"
 #include "harness/backends/isolated_render.h"
 #include "harness/cli/cli.h"
 
@@ -22,9 +23,6 @@ struct RenderArgs {
 
 // "" on success, else what is wrong (for the usage message).
 std::string parse_render_args(const Args& args, RenderArgs& out);
-
-// Every backend name `--backend` accepts, comma separated.
-std::string known_backend_list();
 
 // The backend the arguments name (the EGL one on the chosen device), nullptr when unknown.
 std::unique_ptr<Backend> backend_for(const RenderArgs& args);

@@ -2,8 +2,8 @@
 
 #include <exception>
 
+#include "harness/backends/catalog.h"
 #include "harness/backends/isolated_render.h"
-#include "harness/backends/reference_backend.h"
 
 namespace glc {
 namespace {
@@ -15,11 +15,8 @@ RenderResult failed(RenderFailure::Kind kind, std::string message) {
 }
 
 RenderResult render_in_process(const Scene& scene, const RenderVariant& v) {
-  std::unique_ptr<Backend> backend =
-      is_reference_backend(v.backend)
-          ? make_reference_backend(v.backend, v.softpipe_coverage ? CoverageProfile::softpipe()
-                                                                  : CoverageProfile::llvmpipe())
-          : make_backend(v.backend);
+  std::unique_ptr<Backend> backend = make_backend(BackendRequest{
+      v.backend, v.softpipe_coverage ? CoverageProfile::softpipe() : CoverageProfile::llvmpipe()});
   if (!backend)
     return failed(RenderFailure::Kind::not_supported, v.backend + " is not a known backend");
   return backend->render(scene);

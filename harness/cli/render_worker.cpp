@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "harness/backends/catalog.h"
 #include "harness/backends/child_process.h"
 #include "harness/backends/render_info.h"
 #include "harness/case/load_case.h"
@@ -23,7 +24,7 @@ int render_worker(const RenderArgs& args, ImageWriter write_image) {
   }
   LoadedCase loaded;
   try {
-    loaded = load_case(args.case_path);
+    loaded = load_case(args.case_path, "cases", backend_vocabulary());
   } catch (const CaseError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kBadInput;

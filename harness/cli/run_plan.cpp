@@ -6,43 +6,31 @@
 #include <set>
 #include <stdexcept>
 
-#include "harness/backends/backend.h"
-#include "harness/backends/reference_backend.h"
+#include "harness/backends/catalog.h"
 
 namespace glc {
 namespace {
 
 namespace fs = std::filesystem;
 
-// The comparisons a case gets when it states none: every Mesa path against the reference
-// variant that models it. The softpipe comparison uses the reference with softpipe's coverage
-// rules, so coverage differences between drivers are not reported as lighting differences.
-const std::vector<Comparison>& default_comparisons() {
-  static const std::vector<Comparison> list = {
-      {"reference", "osmesa"},           {"reference", "egl"},
-      {"reference", "glsl-gouraud"},     {"reference", "osmesa-softpipe"},
-      {"reference-phong", "glsl-phong"},
-  };
-  return list;
+// The comparisons a case gets when it states none: every row of the catalog against the
+// reference variant that models it (a case only the reference can render still checks that the
+// single-precision reference agrees with the double one).
+std::vector<Comparison> default_comparisons_for(const Expectations& e) {
+  std::vector<Comparison> out;
+  for (const auto& [expected, actual] : default_comparisons(e.reference_only))
+    out.push_back({expected, actual});
+  return out;
 }
 
-// A case only the reference can render (Expectations::reference_only) still checks that the
-// single-precision reference agrees with the double one.
-const std::vector<Comparison>& reference_only_comparisons() {
-  static const std::vector<Comparison> list = {
-      {"reference", "reference-float"},
-      {"reference-phong", "reference-phong-float"},
-  };
-  return list;
-}
-
-bool known_backend(const std::string& name) {
-  const auto& names = known_backend_names();
-  return name.starts_with("glsl:") || std::find(names.begin(), names.end(), name) != names.end();
-}
-
+// The reference modelling a Mesa driver uses that driver's coverage rules (the softpipe
+// comparison uses softpipe's), so coverage differences between drivers are not reported as
+// lighting differences.
 RenderVariant variant_for(const std::string& backend, const std::string& compared_with) {
-  return {backend, is_reference_backend(backend) && compared_with == "osmesa-softpipe"};
+  const CatalogRow* row = find_backend(backend);
+  const CatalogRow* other = find_backend(compared_with);
+  return {backend, row && row->kind == BackendKind::reference && other &&
+                       other->modelled_with_softpipe_coverage};
 }
 
 std::optional<KnownDeviation> deviation_for(const Expectations& e, const std::string& backend) {
@@ -66,7 +54,7 @@ void check_selection(const RunSelection& s) {
                                 std::to_string(s.shard_index) + "/" +
                                 std::to_string(s.shard_count));
   for (const std::string& b : s.backends)
-    if (!known_backend(b)) throw std::invalid_argument("unknown backend '" + b + "'");
+    if (!find_backend(b)) throw std::invalid_argument("unknown backend '" + b + "'");
 }
 
 }  // namespace
@@ -108,9 +96,8 @@ bool in_shard(const std::string& case_name, int shard_index, int shard_count) {
 std::vector<PlannedComparison> plan_comparisons(const LoadedCase& loaded,
                                                 const std::vector<std::string>& backends) {
   const Expectations& e = loaded.expect;
-  const std::vector<Comparison>& wanted = e.explicit_compare ? e.compare
-                                          : e.reference_only ? reference_only_comparisons()
-                                                             : default_comparisons();
+  const std::vector<Comparison> wanted =
+      e.explicit_compare ? e.compare : default_comparisons_for(e);
   std::vector<PlannedComparison> out;
   for (const Comparison& c : wanted) {
     if (!backends.empty() &&
@@ -121,8 +108,8 @@ std::vector<PlannedComparison> plan_comparisons(const LoadedCase& loaded,
                         {c.threshold, c.edge},
                         deviation_for(e, c.actual),
                         {}};
-    if (e.reference_only && !renders_reflection_specular(c.actual))
-      p.not_supported = c.actual + " " + kReflectionNotSupported;
+    if (std::optional<std::string> why = cannot_render(c.actual, e.reference_only))
+      p.not_supported = *why;
     out.push_back(std::move(p));
   }
   return out;
@@ -139,7 +126,7 @@ std::vector<PlannedCase> plan_run(const RunSelection& s) {
   }
   std::vector<PlannedCase> plan;
   for (const std::string& file : discover_case_files(s.paths)) {
-    LoadedCase loaded = load_case(file, s.cases_root);
+    LoadedCase loaded = load_case(file, s.cases_root, backend_vocabulary());
     if (filter && !std::regex_search(loaded.name, *filter)) continue;
     if (!in_shard(loaded.name, s.shard_index, s.shard_count)) continue;
     std::vector<PlannedComparison> comparisons = plan_comparisons(loaded, s.backends);

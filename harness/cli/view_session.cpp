@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "harness/backends/catalog.h"
 #include "harness/backends/isolated_render.h"
 #include "harness/backends/reference_backend.h"
 #include "harness/backends/render_info.h"
@@ -23,9 +24,9 @@ Image grey(int width, int height) {
 // The reference in this process (it needs no GL, so the window's context is left alone); Mesa
 // backends in a child, as the suite renders them.
 RenderResult render_with(const LoadedCase& loaded, const std::string& backend) {
-  if (loaded.expect.reference_only && !renders_reflection_specular(backend)) {
+  if (std::optional<std::string> why = cannot_render(backend, loaded.expect.reference_only)) {
     RenderResult refused;
-    refused.failure = RenderFailure{RenderFailure::Kind::not_supported, kReflectionNotSupported};
+    refused.failure = RenderFailure{RenderFailure::Kind::not_supported, *why};
     return refused;
   }
   if (needs_isolation(backend)) return render_isolated(loaded.path, backend);
@@ -48,7 +49,7 @@ ViewSession::ViewSession(std::string case_path, std::string backend, std::FILE* 
     : case_path_(std::move(case_path)),
       backend_(std::move(backend)),
       log_(log),
-      loaded_(load_case(case_path_)),
+      loaded_(load_case(case_path_, "cases", backend_vocabulary())),
       mtime_(modification_time(case_path_)),
       image_(grey(loaded_.scene.width, loaded_.scene.height)) {
   print_warnings(loaded_, log_);
@@ -60,7 +61,7 @@ void ViewSession::poll_file() {
   if (now == fs::file_time_type{} || now == mtime_) return;
   mtime_ = now;
   try {
-    loaded_ = load_case(case_path_);
+    loaded_ = load_case(case_path_, "cases", backend_vocabulary());
     std::fprintf(log_, "view: reloaded %s\n", case_path_.c_str());
     print_warnings(loaded_, log_);
     stale_ = true;
@@ -107,8 +108,8 @@ void ViewSession::render() {
 void ViewSession::render_diff() {
   const RenderVariant v = accuracy_reference_for(backend_);
   const RenderResult expected =
-      make_reference_backend(v.backend, v.softpipe_coverage ? CoverageProfile::softpipe()
-                                                            : CoverageProfile::llvmpipe())
+      make_backend(BackendRequest{v.backend, v.softpipe_coverage ? CoverageProfile::softpipe()
+                                                                 : CoverageProfile::llvmpipe()})
           ->render(loaded_.scene);
   if (expected.failure || expected.image->width != image_.width ||
       expected.image->height != image_.height) {

@@ -1,0 +1,129 @@
+#include "harness/backends/catalog.h"
+
+#include <algorithm>
+#include <map>
+
+#include "harness/backends/mesa_backends.h"
+#include "harness/backends/reference_backend.h"
+
+namespace glc {
+namespace {
+
+std::unique_ptr<Backend> make_reference(const BackendRequest& r) {
+  return make_reference_backend(r.name, r.coverage);
+}
+std::unique_ptr<Backend> make_osmesa(const BackendRequest&) {
+  return make_osmesa_backend(GalliumDriver::llvmpipe);
+}
+std::unique_ptr<Backend> make_osmesa_softpipe(const BackendRequest&) {
+  return make_osmesa_backend(GalliumDriver::softpipe);
+}
+std::unique_ptr<Backend> make_egl(const BackendRequest& r) {
+  return make_egl_backend(r.egl_device);
+}
+std::unique_ptr<Backend> make_glsl_gouraud(const BackendRequest&) {
+  return make_glsl_backend(BuiltinProgram::gouraud);
+}
+std::unique_ptr<Backend> make_glsl_phong(const BackendRequest&) {
+  return make_glsl_backend(BuiltinProgram::phong);
+}
+std::unique_ptr<Backend> make_user_glsl(const BackendRequest& r) {
+  const std::optional<UserShaderPair> pair = parse_user_shader_name(r.name);
+  return pair ? make_user_glsl_backend(pair->vertex, pair->fragment) : nullptr;
+}
+
+using K = BackendKind;
+using D = DefaultComparison;
+
+// name, what, kind, user shaders, isolated, driver, software EGL, EGL device, reflection,
+// modelled by, softpipe coverage, default comparison, its order, factory.
+const std::vector<CatalogRow> kRows = {
+    {"reference", "CPU reference, double, per-vertex lighting and shade_model", K::reference, false,
+     false, "", false, false, true, "", false, D::never, 0, make_reference},
+    {"reference-phong", "CPU reference, double, per-fragment lighting", K::reference, false, false,
+     "", false, false, true, "", false, D::never, 0, make_reference},
+    {"reference-float", "CPU reference, float, per-vertex lighting", K::reference, false, false, "",
+     false, false, true, "reference", false, D::reflection_cases, 1, make_reference},
+    {"reference-phong-float", "CPU reference, float, per-fragment lighting", K::reference, false,
+     false, "", false, false, true, "reference-phong", false, D::reflection_cases, 2,
+     make_reference},
+    {"osmesa", "Mesa fixed function through OSMesa, llvmpipe", K::mesa_fixed_function, false, true,
+     "llvmpipe", false, false, false, "reference", false, D::every_case, 1, make_osmesa},
+    {"osmesa-softpipe", "Mesa fixed function through OSMesa, softpipe", K::mesa_fixed_function,
+     false, true, "softpipe", false, false, false, "reference", true, D::every_case, 4,
+     make_osmesa_softpipe},
+    {"egl", "Mesa fixed function through EGL without a surface, llvmpipe", K::mesa_fixed_function,
+     false, true, "llvmpipe", true, true, false, "reference", false, D::every_case, 2, make_egl},
+    {"glsl-gouraud", "harness/shaders/ per-vertex program on OSMesa llvmpipe", K::glsl, false, true,
+     "llvmpipe", false, false, false, "reference", false, D::every_case, 3, make_glsl_gouraud},
+    {"glsl-phong", "harness/shaders/ per-fragment program on OSMesa llvmpipe", K::glsl, false, true,
+     "llvmpipe", false, false, false, "reference-phong", false, D::every_case, 5, make_glsl_phong},
+    {kUserShaderPrefix, "a user's shader pair glsl:VERT,FRAG on OSMesa llvmpipe", K::glsl, true,
+     true, "llvmpipe", false, false, true, "reference", false, D::never, 0, make_user_glsl},
+};
+
+}  // namespace
+
+BackendCatalog::BackendCatalog(std::vector<CatalogRow> rows) : rows_(std::move(rows)) {
+  for (const CatalogRow& row : rows_) {
+    if (row.user_shaders) {
+      vocabulary_.user_shaders_render_reflection = row.renders_reflection_specular;
+      continue;
+    }
+    names_.emplace_back(row.name);
+    if (row.renders_reflection_specular)
+      vocabulary_.renders_reflection_names.emplace_back(row.name);
+  }
+  vocabulary_.names = names_;
+}
+
+const CatalogRow* BackendCatalog::find(std::string_view name) const {
+  for (const CatalogRow& row : rows_)
+    if (row.user_shaders ? parse_user_shader_name(name).has_value() : row.name == name) return &row;
+  return nullptr;
+}
+
+std::string BackendCatalog::name_list() const {
+  std::string list;
+  for (const std::string& n : names_) list += (list.empty() ? "" : ", ") + n;
+  return list + ", glsl:VERT,FRAG";
+}
+
+std::unique_ptr<Backend> BackendCatalog::make(const BackendRequest& request) const {
+  const CatalogRow* row = find(request.name);
+  return row ? row->make(request) : nullptr;
+}
+
+std::optional<std::string> BackendCatalog::cannot_render(std::string_view backend,
+                                                         bool reflection_case) const {
+  const CatalogRow* row = find(backend);
+  if (!row) return "unknown backend '" + std::string(backend) + "'";
+  if (reflection_case && !row->renders_reflection_specular)
+    return std::string(backend) + " " + kReflectionNotSupported;
+  return std::nullopt;
+}
+
+std::vector<std::pair<std::string, std::string>> BackendCatalog::default_comparisons(
+    bool reflection_case) const {
+  const DefaultComparison wanted = reflection_case ? D::reflection_cases : D::every_case;
+  std::map<int, const CatalogRow*> ordered;
+  for (const CatalogRow& row : rows_)
+    if (row.default_comparison == wanted) ordered.emplace(row.default_order, &row);
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& [order, row] : ordered)
+    out.emplace_back(std::string(row->modelled_by), std::string(row->name));
+  return out;
+}
+
+ModellingReference BackendCatalog::modelling_reference(std::string_view backend) const {
+  const CatalogRow* row = find(backend);
+  if (!row || row->modelled_by.empty()) return {std::string(backend), false};
+  return {std::string(row->modelled_by), row->modelled_with_softpipe_coverage};
+}
+
+const BackendCatalog& builtin_backends() {
+  static const BackendCatalog catalog(kRows);
+  return catalog;
+}
+
+}  // namespace glc

@@ -1,0 +1,120 @@
+// Every backend glconform knows, one row each, in one table (catalog.cpp): the name users write,
+// what renders, whether it runs in a child process and with which Mesa driver, what it can
+// render, which reference variant models it, and how it is made. Adding a backend is one row
+// plus its implementation (docs/architecture.md "backends/").
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "harness/backends/backend.h"
+#include "reference_impl/coverage_profile.h"
+#include "scene/backend_names.h"
+
+namespace glc {
+
+enum class BackendKind { reference, mesa_fixed_function, glsl };
+
+// When a case that states no `expect.compare` compares a row with the reference that models it.
+enum class DefaultComparison { never, every_case, reflection_cases };
+
+// What a row's factory is given: the name as written (glsl:VERT,FRAG carries its files), the
+// coverage profile for a reference, the EGL device for egl.
+struct BackendRequest {
+  BackendRequest(std::string backend) : name(std::move(backend)) {}  // NOLINT: a name converts
+  BackendRequest(std::string backend, CoverageProfile profile)
+      : name(std::move(backend)), coverage(profile) {}
+
+  std::string name;
+  CoverageProfile coverage = CoverageProfile::llvmpipe();
+  std::optional<int> egl_device;
+};
+
+struct CatalogRow {
+  std::string_view name;  // the name users write; for glsl:VERT,FRAG, the prefix "glsl:"
+  std::string_view what;  // what renders, in a few words
+  BackendKind kind;
+  bool user_shaders;  // the name carries a shader pair (glsl:VERT,FRAG)
+  // Rendered in a child process (harness/backends/isolated_render.h) with GALLIUM_DRIVER set to
+  // this driver, because a driver can crash and a shader can loop forever.
+  bool isolated;
+  std::string_view gallium_driver;       // "llvmpipe", "softpipe"; empty for the reference
+  bool software_egl;                     // also LIBGL_ALWAYS_SOFTWARE=1 (EGL's default device)
+  bool takes_egl_device;                 // `render --egl-device N` applies
+  bool renders_reflection_specular;      // can model Draw::specular_model = reflection
+  std::string_view modelled_by;          // the reference variant it is compared with; empty: none
+  bool modelled_with_softpipe_coverage;  // that reference uses softpipe's coverage rules
+  DefaultComparison default_comparison;
+  int default_order;  // its place among a case's default comparisons (report order)
+  std::unique_ptr<Backend> (*make)(const BackendRequest&);
+};
+
+// The reference variant that models a backend (itself for a reference that models nothing
+// else), and whether with softpipe's coverage rules.
+struct ModellingReference {
+  std::string backend;
+  bool softpipe_coverage = false;
+};
+
+// A table of rows and everything decided from them. The program uses one, builtin_backends();
+// tests build others (a toy backend is one more row).
+class BackendCatalog {
+ public:
+  explicit BackendCatalog(std::vector<CatalogRow> rows);
+
+  const std::vector<CatalogRow>& rows() const { return rows_; }  // in report order
+  // An exact name, or the user row for a well-formed glsl:VERT,FRAG; nullptr when unknown.
+  const CatalogRow* find(std::string_view name) const;
+  const std::vector<std::string>& names() const { return names_; }  // fixed names, report order
+  std::string name_list() const;  // "reference, ..., glsl:VERT,FRAG", for messages
+  const BackendVocabulary& vocabulary() const { return vocabulary_; }  // for the case loader
+  std::unique_ptr<Backend> make(const BackendRequest& request) const;  // nullptr when unknown
+  // Why `backend` cannot render a case, or nullopt when it can; `reflection_case`: some draw
+  // asks for SpecularModel::reflection (Expectations::reference_only).
+  std::optional<std::string> cannot_render(std::string_view backend, bool reflection_case) const;
+  // The comparisons {expected, actual} a case gets when it states none, in report order.
+  std::vector<std::pair<std::string, std::string>> default_comparisons(bool reflection_case) const;
+  ModellingReference modelling_reference(std::string_view backend) const;
+
+ private:
+  std::vector<CatalogRow> rows_;
+  std::vector<std::string> names_;
+  BackendVocabulary vocabulary_;
+};
+
+// The backends of this program (catalog.cpp), and shorthands for its members.
+const BackendCatalog& builtin_backends();
+
+inline const CatalogRow* find_backend(std::string_view name) {
+  return builtin_backends().find(name);
+}
+inline const std::vector<std::string>& known_backend_names() {
+  return builtin_backends().names();
+}
+inline std::string known_backend_list() {
+  return builtin_backends().name_list();
+}
+inline const BackendVocabulary& backend_vocabulary() {
+  return builtin_backends().vocabulary();
+}
+// Mesa backends render in this process here; isolated_render.h runs them in a child.
+inline std::unique_ptr<Backend> make_backend(const BackendRequest& request) {
+  return builtin_backends().make(request);
+}
+inline std::unique_ptr<Backend> make_backend(const std::string& name) {
+  return builtin_backends().make(BackendRequest{name});
+}
+inline std::optional<std::string> cannot_render(std::string_view backend, bool reflection_case) {
+  return builtin_backends().cannot_render(backend, reflection_case);
+}
+inline std::vector<std::pair<std::string, std::string>> default_comparisons(bool reflection_case) {
+  return builtin_backends().default_comparisons(reflection_case);
+}
+inline ModellingReference modelling_reference(std::string_view backend) {
+  return builtin_backends().modelling_reference(backend);
+}
+
+}  // namespace glc

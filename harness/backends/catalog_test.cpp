@@ -1,0 +1,140 @@
+// The backend catalog: the built-in rows decide what the suite did before there was a catalog
+// (names, default comparisons, modelling references, child environments), and a toy backend
+// is one row plus its implementation.
+#include "harness/backends/catalog.h"
+
+#include <catch2/catch.hpp>
+
+#include "harness/backends/isolated_render.h"
+
+namespace glc {
+namespace {
+
+using Pairs = std::vector<std::pair<std::string, std::string>>;
+
+TEST_CASE("the built-in catalog lists the names of docs/case-format.md in report order") {
+  CHECK(known_backend_names() ==
+        std::vector<std::string>{"reference", "reference-phong", "reference-float",
+                                 "reference-phong-float", "osmesa", "osmesa-softpipe", "egl",
+                                 "glsl-gouraud", "glsl-phong"});
+  CHECK(known_backend_list().ends_with("glsl-phong, glsl:VERT,FRAG"));
+  for (const std::string& name : known_backend_names()) {
+    INFO(name);
+    REQUIRE(find_backend(name));
+    CHECK(find_backend(name)->name == name);
+    CHECK(make_backend(name)->name() == name);
+  }
+  REQUIRE(find_backend("glsl:a.vert,b.frag"));
+  CHECK(find_backend("glsl:a.vert,b.frag")->user_shaders);
+  CHECK(make_backend("glsl:a.vert,b.frag")->name() == "glsl:a.vert,b.frag");
+  CHECK_FALSE(find_backend("glsl:a.vert"));
+  CHECK_FALSE(find_backend("osmesa-llvmpipe"));
+  CHECK_FALSE(make_backend("osmesa-llvmpipe"));
+}
+
+TEST_CASE("a case that states no comparison compares every Mesa path with its reference") {
+  CHECK(default_comparisons(false) == Pairs{{"reference", "osmesa"},
+                                            {"reference", "egl"},
+                                            {"reference", "glsl-gouraud"},
+                                            {"reference", "osmesa-softpipe"},
+                                            {"reference-phong", "glsl-phong"}});
+  // Only the reference renders the reflection model: float against double.
+  CHECK(default_comparisons(true) ==
+        Pairs{{"reference", "reference-float"}, {"reference-phong", "reference-phong-float"}});
+}
+
+TEST_CASE("each backend is modelled by the reference of its shading and coverage rules") {
+  const auto model = [](const char* name) {
+    const ModellingReference m = modelling_reference(name);
+    return m.backend + (m.softpipe_coverage ? "[softpipe]" : "");
+  };
+  CHECK(model("reference") == "reference");
+  CHECK(model("reference-phong") == "reference-phong");
+  CHECK(model("reference-float") == "reference");
+  CHECK(model("reference-phong-float") == "reference-phong");
+  CHECK(model("osmesa") == "reference");
+  CHECK(model("osmesa-softpipe") == "reference[softpipe]");
+  CHECK(model("egl") == "reference");
+  CHECK(model("glsl-gouraud") == "reference");
+  CHECK(model("glsl-phong") == "reference-phong");
+  CHECK(model("glsl:a,b") == "reference");
+}
+
+TEST_CASE("only the reference and users' shaders render the reflection specular model") {
+  for (const char* name : {"reference", "reference-phong-float", "glsl:a,b"}) {
+    INFO(name);
+    CHECK_FALSE(cannot_render(name, true));
+  }
+  CHECK(cannot_render("osmesa", true) ==
+        "osmesa cannot render specular_model: reflection (GL uses the half vector, spec 2.14.1)");
+  CHECK_FALSE(cannot_render("osmesa", false));
+  CHECK(cannot_render("nosuch", false) == "unknown backend 'nosuch'");
+  const BackendVocabulary& v = backend_vocabulary();
+  CHECK(v.names == known_backend_names());
+  CHECK(v.renders_reflection("reference-float"));
+  CHECK_FALSE(v.renders_reflection("glsl-phong"));
+  CHECK(v.renders_reflection("glsl:a,b"));
+}
+
+TEST_CASE("Mesa rows render in a child with the driver their row names") {
+  const auto has = [](const std::vector<std::string>& env, const std::string& entry) {
+    return std::find(env.begin(), env.end(), entry) != env.end();
+  };
+  CHECK_FALSE(needs_isolation("reference"));
+  CHECK(needs_isolation("osmesa"));
+  CHECK(has(child_environment("osmesa-softpipe", std::nullopt), "GALLIUM_DRIVER=softpipe"));
+  CHECK(has(child_environment("glsl-phong", std::nullopt), "GALLIUM_DRIVER=llvmpipe"));
+  CHECK(has(child_environment("egl", std::nullopt), "LIBGL_ALWAYS_SOFTWARE=1"));
+  CHECK_FALSE(has(child_environment("egl", 0), "LIBGL_ALWAYS_SOFTWARE=1"));
+  // An unknown name is refused, not rendered with some default driver.
+  const RenderResult unknown = render_isolated("cases/ambient/default_global.yaml", "osmesa2");
+  REQUIRE(unknown.failure);
+  CHECK(unknown.failure->message.starts_with("unknown backend 'osmesa2'"));
+}
+
+// A toy backend: every pixel the clear colour. Its implementation and its row are all it takes.
+class ClearOnlyBackend : public Backend {
+ public:
+  std::string name() const override { return "toy-clear"; }
+  RenderResult render(const Scene& scene) override {
+    RenderResult r;
+    r.image = Image(scene.width, scene.height);
+    for (std::size_t i = 0; i < r.image->rgba8.size(); ++i)
+      r.image->rgba8[i] = static_cast<std::uint8_t>(scene.clear_color[i % 4] * 255 + 0.5);
+    r.renderer = "toy";
+    return r;
+  }
+};
+
+std::unique_ptr<Backend> make_clear_only(const BackendRequest&) {
+  return std::make_unique<ClearOnlyBackend>();
+}
+
+TEST_CASE("adding a backend is one catalog row plus its implementation") {
+  std::vector<CatalogRow> rows = builtin_backends().rows();
+  rows.push_back({"toy-clear", "every pixel the clear colour", BackendKind::reference, false, false,
+                  "", false, false, false, "reference", false, DefaultComparison::every_case, 6,
+                  make_clear_only});
+  const BackendCatalog catalog(rows);
+  REQUIRE(catalog.find("toy-clear"));
+  CHECK(catalog.names().back() == "toy-clear");
+  CHECK(catalog.name_list().ends_with("glsl-phong, toy-clear, glsl:VERT,FRAG"));
+  CHECK(catalog.vocabulary().knows("toy-clear"));
+  CHECK_FALSE(catalog.vocabulary().renders_reflection("toy-clear"));
+  CHECK(catalog.cannot_render("toy-clear", true).has_value());
+  CHECK(catalog.default_comparisons(false).back() ==
+        std::pair<std::string, std::string>{"reference", "toy-clear"});
+  CHECK(catalog.modelling_reference("toy-clear").backend == "reference");
+  Scene scene;
+  scene.width = scene.height = 2;
+  scene.clear_color = {1, 0.5, 0, 1};
+  const RenderResult r = catalog.make({"toy-clear"})->render(scene);
+  REQUIRE(r.image);
+  CHECK(std::vector<int>(r.image->rgba8.begin(), r.image->rgba8.begin() + 4) ==
+        std::vector<int>{255, 128, 0, 255});
+  // The program's own catalog is untouched.
+  CHECK_FALSE(find_backend("toy-clear"));
+}
+
+}  // namespace
+}  // namespace glc
