@@ -8,8 +8,8 @@
 
 #include <catch2/catch.hpp>
 
-#include "harness/cli/bench_sweep.h"
-#include "harness/cli/bench_timing.h"
+#include "harness/bench/bench_sweep.h"
+#include "harness/isolation/timing.h"
 #include "tests/run_helpers.h"
 
 namespace glc::test {

@@ -9,7 +9,7 @@
 #include <catch2/catch.hpp>
 
 #include "harness/case/load_case.h"
-#include "harness/cli/grade_rubric.h"
+#include "harness/grade/grade_rubric.h"
 #include "tests/run_helpers.h"
 
 namespace glc::test {

@@ -14,7 +14,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "harness/backends/isolated_render.h"
+#include "harness/isolation/isolated_render.h"
 
 namespace glc {
 namespace {
@@ -166,9 +166,9 @@ TEST_CASE("a render worker on an endless shader dies with its parent") {
   const std::string pid_file = (scratch.dir / "worker.pid").string();
   // A parent shell starts the worker in the background, records its pid and then is killed
   // (SIGKILL): nothing of its own can clean up, so only the kernel's parent-death signal can.
-  const std::string command = "sh -c '" + std::string(GLC_PROGRAM) + " render " + sphere +
-                              " --backend glsl:" + vert + "," + endless + " --worker -o " +
-                              (scratch.dir / "x.rgba").string() + " & echo $! > " + pid_file +
+  const std::string command = "sh -c '" + std::string(GLC_PROGRAM) + " worker " + sphere +
+                              " --backend glsl:" + vert + "," + endless + " --result " +
+                              scratch.dir.string() + " & echo $! > " + pid_file +
                               "; sleep 1; kill -KILL $$'";
   REQUIRE(std::system(command.c_str()) != -1);
   long worker = 0;

@@ -2,7 +2,7 @@
 #include <set>
 
 #include "harness/backends/catalog.h"
-#include "harness/cli/run_plan.h"
+#include "harness/suite/run_plan.h"
 
 namespace glc {
 namespace {

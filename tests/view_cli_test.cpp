@@ -14,8 +14,8 @@
 #include "harness/backends/backend.h"
 #include "harness/backends/catalog.h"
 #include "harness/case/load_case.h"
-#include "harness/cli/view_session.h"
 #include "harness/image/png_io.h"
+#include "harness/view/view_session.h"
 #include "tests/run_helpers.h"
 
 namespace glc::test {

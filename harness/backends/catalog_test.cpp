@@ -5,7 +5,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "harness/backends/isolated_render.h"
+#include "harness/isolation/isolated_render.h"
 
 namespace glc {
 namespace {
@@ -74,22 +74,6 @@ TEST_CASE("only the reference and users' shaders render the reflection specular 
   CHECK(v.renders_reflection("reference-float"));
   CHECK_FALSE(v.renders_reflection("glsl-phong"));
   CHECK(v.renders_reflection("glsl:a,b"));
-}
-
-TEST_CASE("Mesa rows render in a child with the driver their row names") {
-  const auto has = [](const std::vector<std::string>& env, const std::string& entry) {
-    return std::find(env.begin(), env.end(), entry) != env.end();
-  };
-  CHECK_FALSE(needs_isolation("reference"));
-  CHECK(needs_isolation("osmesa"));
-  CHECK(has(child_environment("osmesa-softpipe", std::nullopt), "GALLIUM_DRIVER=softpipe"));
-  CHECK(has(child_environment("glsl-phong", std::nullopt), "GALLIUM_DRIVER=llvmpipe"));
-  CHECK(has(child_environment("egl", std::nullopt), "LIBGL_ALWAYS_SOFTWARE=1"));
-  CHECK_FALSE(has(child_environment("egl", 0), "LIBGL_ALWAYS_SOFTWARE=1"));
-  // An unknown name is refused, not rendered with some default driver.
-  const RenderResult unknown = render_isolated("cases/ambient/default_global.yaml", "osmesa2");
-  REQUIRE(unknown.failure);
-  CHECK(unknown.failure->message.starts_with("unknown backend 'osmesa2'"));
 }
 
 // A toy backend: every pixel the clear colour. Its implementation and its row are all it takes.

@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "harness/cli/command_help.h"
+#include "harness/isolation/worker.h"
 
 namespace glc {
 namespace {
@@ -73,6 +74,9 @@ int cli_main(int argc, char** argv) {
     return 0;
   }
   Args args(argv + 2, argv + argc);
+  // The child of an isolated render when glconform-worker is not beside this program; not a
+  // command for users (harness/isolation/worker_request.h).
+  if (first == "worker") return worker_main(args);
   const bool wants_help = std::any_of(
       args.begin(), args.end(), [](const std::string& a) { return a == "--help" || a == "-h"; });
   for (const Command& c : kCommands) {

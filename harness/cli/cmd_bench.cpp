@@ -10,14 +10,13 @@
 #include <stdexcept>
 
 #include "harness/backends/catalog.h"
+#include "harness/bench/bench_cases.h"
+#include "harness/bench/bench_report.h"
+#include "harness/bench/bench_sweep.h"
+#include "harness/case/case_files.h"
 #include "harness/case/load_case.h"
-#include "harness/cli/bench_cases.h"
-#include "harness/cli/bench_child.h"
 #include "harness/cli/bench_options.h"
-#include "harness/cli/bench_report.h"
-#include "harness/cli/bench_sweep.h"
 #include "harness/cli/cli.h"
-#include "harness/cli/run_plan.h"
 #include "harness/report/atomic_file.h"
 
 namespace glc {
@@ -54,8 +53,6 @@ bool any_failure(const std::vector<BenchCase>& cases) {
 }  // namespace
 
 int cmd_bench(const Args& args) {
-  if (!args.empty() && args.front() == "--worker")
-    return bench_worker(Args(args.begin() + 1, args.end()));
   BenchOptions options;
   std::vector<LoadedCase> loaded;
   try {

@@ -10,9 +10,9 @@
 
 #include "harness/backends/catalog.h"
 #include "harness/cli/cli.h"
-#include "harness/cli/goldens.h"
-#include "harness/cli/run_plan.h"
 #include "harness/image/png_io.h"
+#include "harness/suite/goldens.h"
+#include "harness/suite/run_plan.h"
 
 namespace glc {
 namespace {

@@ -7,11 +7,11 @@
 #include <stdexcept>
 
 #include "harness/cli/cli.h"
-#include "harness/cli/grade_csv.h"
-#include "harness/cli/grade_index.h"
 #include "harness/cli/grade_options.h"
-#include "harness/cli/grade_summary.h"
-#include "harness/cli/grade_text.h"
+#include "harness/grade/grade_csv.h"
+#include "harness/grade/grade_index.h"
+#include "harness/grade/grade_summary.h"
+#include "harness/grade/grade_text.h"
 #include "harness/report/atomic_file.h"
 
 namespace glc {

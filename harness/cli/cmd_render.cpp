@@ -4,20 +4,16 @@
 // nothing written. 3: the backend is not supported here (the reason on stderr). 1: any other
 // failure (GL error, shader compile error, crash, timeout), the message on stderr.
 //
-// Mesa backends render in a child process (isolated_render.h) that runs the render worker
-// (render_worker.h) with the internal options --worker (render here), --info FILE (the side
-// channel of render_info.h) and --address-space-mib N (its RLIMIT_AS).
+// Mesa backends render in a child process, a worker (harness/isolation/isolated_render.h).
 #include <cstdio>
 #include <string>
 
 #include "harness/backends/catalog.h"
-#include "harness/backends/render_info.h"
 #include "harness/case/load_case.h"
 #include "harness/cli/cli.h"
 #include "harness/cli/render_args.h"
-#include "harness/cli/render_worker.h"
 #include "harness/image/png_io.h"
-#include "harness/image/raw_image.h"
+#include "harness/isolation/render_info.h"
 
 namespace glc {
 namespace {
@@ -30,14 +26,6 @@ int usage(const std::string& problem) {
                "[--timeout S] [--egl-device N]\n",
                problem.c_str());
   return kBadInput;
-}
-
-// A worker started as `glconform render --worker` writes what its parent asked for.
-void write_by_extension(const std::string& path, const Image& image) {
-  if (is_raw_image_path(path))
-    write_raw_image(path, image);
-  else
-    write_png(path, image);
 }
 
 int report(const RenderArgs& args, const RenderResult& result) {
@@ -60,7 +48,6 @@ int cmd_render(const Args& argv) {
     return usage(problem);
   if (!backend_for(args))
     return usage("unknown backend '" + args.backend + "' (known: " + known_backend_list() + ")");
-  if (args.worker) return render_worker(args, write_by_extension);
   LoadedCase loaded;
   try {
     loaded = load_case(args.case_path, "cases", backend_vocabulary());

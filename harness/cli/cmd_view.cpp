@@ -14,9 +14,9 @@
 #include "harness/backends/catalog.h"
 #include "harness/cli/cli.h"
 #include "harness/cli/view_options.h"
-#include "harness/cli/view_session.h"
-#include "harness/cli/view_window.h"
 #include "harness/image/png_io.h"
+#include "harness/view/view_session.h"
+#include "harness/view/view_window.h"
 
 namespace glc {
 namespace {

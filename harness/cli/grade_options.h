@@ -2,7 +2,7 @@
 #pragma once
 
 #include "harness/cli/cli.h"
-#include "harness/cli/grade_class.h"
+#include "harness/grade/grade_class.h"
 
 namespace glc {
 

@@ -1,14 +1,12 @@
-// The arguments of `glconform render` and of the render worker (isolated_render.h), shared by
-// both so that the child accepts exactly what the parent passes.
+// The arguments of `glconform render`.
 #pragma once
 
 #include <memory>
 #include <string>
 
 #include "harness/backends/backend.h"
-#include "harness/backends/catalog.h"
-#include "harness/backends/isolated_render.h"
 #include "harness/cli/cli.h"
+#include "harness/isolation/isolated_render.h"
 
 namespace glc {
 
@@ -16,9 +14,7 @@ struct RenderArgs {
   std::string case_path;
   std::string backend;
   std::string output;
-  IsolationOptions isolation;
-  bool worker = false;
-  std::string info_path;
+  IsolationOptions isolation;  // --timeout, --egl-device
 };
 
 // "" on success, else what is wrong (for the usage message).

@@ -4,8 +4,8 @@
 #include <string>
 
 #include "harness/cli/cli.h"
-#include "harness/cli/run_plan.h"
-#include "harness/cli/runner.h"
+#include "harness/suite/run_plan.h"
+#include "harness/suite/runner.h"
 
 namespace glc {
 

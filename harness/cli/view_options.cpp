@@ -3,8 +3,8 @@
 #include <stdexcept>
 
 #include "harness/backends/backend.h"
+#include "harness/backends/catalog.h"
 #include "harness/cli/option_tokens.h"
-#include "harness/cli/render_args.h"
 
 namespace glc {
 

@@ -1,0 +1,130 @@
+#include "harness/grade/grade_class.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include "harness/grade/grade_text.h"
+#include "harness/isolation/render_case.h"
+#include "harness/report/report_files.h"
+#include "harness/text/utc_time.h"
+
+namespace glc {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool same_folder(const fs::path& a, const fs::path& b) {
+  std::error_code ec;
+  return fs::exists(b, ec) && fs::equivalent(a, b, ec);
+}
+
+void write_student_report(const StudentGrade& g, const Rubric& rubric, const GradeOptions& options,
+                          const std::string& started, double seconds) {
+  RunReport report;
+  report.out_dir = (fs::path(options.out_dir) / g.student).string();
+  report.headline = rubric.title + ", student " + g.student + ": " + points_text(g.points) +
+                    " of " + points_text(g.max_points) + " points (" + percent_text(g.percent()) +
+                    "%), " + grade_status_name(g.status);
+  report.command = options.command + "  # " + report.headline;
+  report.started_utc = started;
+  report.complete = true;
+  report.cases_total = report.cases_done = static_cast<int>(g.records.size());
+  report.elapsed_seconds = seconds;
+  report.records = g.records;
+  write_reports(report, "");
+}
+
+// A file the grader cannot write is the grader's failure, shown on that student's row.
+StudentGrade grade_or_error(const Rubric& rubric, const std::vector<RenderResult>& expected,
+                            const Submission& submission, const fs::path& dir,
+                            const IsolationOptions& isolation) {
+  try {
+    return grade_student(rubric, expected, submission, dir, isolation);
+  } catch (const std::exception& e) {
+    StudentGrade g;
+    g.student = submission.student;
+    g.status = GradeStatus::error;
+    g.note = e.what();
+    g.max_points = rubric.max_points();
+    g.items.resize(rubric.items.size());
+    return g;
+  }
+}
+
+}  // namespace
+
+std::vector<Submission> find_submissions(const std::string& dir, const std::string& out_dir) {
+  if (!fs::is_directory(dir)) throw std::invalid_argument(dir + ": no such folder of submissions");
+  std::vector<Submission> found;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (!e.is_directory() || name.starts_with(".") || same_folder(e.path(), out_dir)) continue;
+    found.push_back({name, e.path()});
+  }
+  if (found.empty())
+    throw std::invalid_argument(dir + " holds no submission (one sub-folder per student)");
+  std::sort(found.begin(), found.end(),
+            [](const Submission& a, const Submission& b) { return a.student < b.student; });
+  return found;
+}
+
+std::vector<RenderResult> render_expected(const Rubric& rubric) {
+  std::vector<RenderResult> images;
+  for (const RubricItem& item : rubric.items) {
+    RenderResult r = render_variant(item.loaded, RenderVariant{item.expected, false});
+    if (!r.image)
+      throw std::runtime_error(
+          "the expected image of " + item.loaded.name + " (" + item.expected +
+          ") cannot be rendered: " + (r.failure ? r.failure->message : "no image"));
+    images.push_back(std::move(r));
+  }
+  return images;
+}
+
+std::vector<StudentGrade> grade_class(const Rubric& rubric,
+                                      const std::vector<RenderResult>& expected,
+                                      const std::vector<Submission>& submissions,
+                                      const GradeOptions& options, std::FILE* progress) {
+  IsolationOptions isolation;
+  isolation.timeout_seconds = options.timeout_seconds.value_or(rubric.timeout_seconds);
+  std::vector<StudentGrade> grades(submissions.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex mutex;
+  int done = 0;
+  auto worker = [&] {
+    for (std::size_t i = next++; i < submissions.size(); i = next++) {
+      const std::string started = utc_now();
+      const auto start = std::chrono::steady_clock::now();
+      const fs::path dir = fs::path(options.out_dir) / submissions[i].student;
+      StudentGrade g = grade_or_error(rubric, expected, submissions[i], dir, isolation);
+      try {
+        write_student_report(
+            g, rubric, options, started,
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      } catch (const std::exception& e) {
+        g.status = GradeStatus::error;
+        g.note = std::string("report not written: ") + e.what();
+      }
+      const std::lock_guard<std::mutex> lock(mutex);
+      std::fprintf(progress, "[%d/%zu] %s: %s of %s points (%s%%), %s%s%s\n", ++done,
+                   submissions.size(), g.student.c_str(), points_text(g.points).c_str(),
+                   points_text(g.max_points).c_str(), percent_text(g.percent()).c_str(),
+                   grade_status_name(g.status), g.note.empty() ? "" : ": ", g.note.c_str());
+      grades[i] = std::move(g);
+    }
+  };
+  const int threads =
+      std::max(1, std::min<int>(options.jobs, static_cast<int>(submissions.size())));
+  std::vector<std::jthread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  pool.clear();  // joins
+  return grades;
+}
+
+}  // namespace glc

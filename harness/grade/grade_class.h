@@ -1,0 +1,42 @@
+// A class graded against one rubric (docs/architecture.md: `glconform grade SUBMISSIONS --rubric R
+// --out DIR [-j N]`): the submissions found, each item's expected image rendered once for everyone,
+// students graded -j at a time, each student's report written as soon as they are graded.
+#pragma once
+
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "harness/grade/grade_rubric.h"
+#include "harness/grade/grade_student.h"
+
+namespace glc {
+
+struct GradeOptions {
+  std::string submissions;
+  std::string rubric;
+  std::string out_dir;
+  std::string cases_root = "cases";
+  int jobs = 1;
+  std::optional<double> timeout_seconds;  // overrides the rubric's
+  std::string command;                    // recorded in every report
+};
+
+// One per sub-folder of `dir` (its name is the student id), sorted by id; hidden folders and
+// the output folder, should it lie inside, are not submissions. Throws std::invalid_argument
+// when `dir` is not a folder or holds no submission.
+std::vector<Submission> find_submissions(const std::string& dir, const std::string& out_dir);
+
+// rubric.items[i]'s expected image, rendered once for the whole class. Throws
+// std::runtime_error naming the item when one cannot be rendered: no student could pass it.
+std::vector<RenderResult> render_expected(const Rubric& rubric);
+
+// Grades every submission and writes OUT/<student>/report.html and results.json; one progress
+// line per student on `progress`. Results are in submission order.
+std::vector<StudentGrade> grade_class(const Rubric& rubric,
+                                      const std::vector<RenderResult>& expected,
+                                      const std::vector<Submission>& submissions,
+                                      const GradeOptions& options, std::FILE* progress);
+
+}  // namespace glc

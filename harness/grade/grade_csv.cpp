@@ -1,0 +1,45 @@
+#include "harness/grade/grade_csv.h"
+
+#include "harness/grade/grade_text.h"
+
+namespace glc {
+
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (const char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+namespace {
+
+std::string row(const std::vector<std::string>& fields) {
+  std::string line;
+  for (const std::string& f : fields) line += (line.empty() ? "" : ",") + csv_field(f);
+  return line + "\r\n";
+}
+
+}  // namespace
+
+std::string class_csv(const Rubric& rubric, const std::vector<StudentGrade>& grades) {
+  std::vector<std::string> header = {"student", "points", "max_points", "percent", "status"};
+  for (const RubricItem& item : rubric.items) {
+    header.push_back(item.loaded.name);
+    header.push_back(item.loaded.name + " max LSB");
+  }
+  header.push_back("note");
+  std::string text = row(header);
+  for (const StudentGrade& g : grades) {
+    std::vector<std::string> fields = {g.student, points_text(g.points), points_text(g.max_points),
+                                       percent_text(g.percent()), grade_status_name(g.status)};
+    for (const ItemGrade& item : g.items) {
+      fields.push_back(item.passed ? "pass" : "fail");
+      fields.push_back(item.max_difference < 0 ? "" : std::to_string(item.max_difference));
+    }
+    fields.push_back(g.note);
+    text += row(fields);
+  }
+  return text;
+}
+
+}  // namespace glc

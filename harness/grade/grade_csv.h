@@ -1,0 +1,20 @@
+// DIR/class.csv (RFC 4180): one row per student, sorted by student id: student, points,
+// max_points, percent, status, then per rubric item "<case>" (pass or fail) and
+// "<case> max LSB" (the largest per-channel difference, empty without an image), then note
+// (why the status is not graded).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "harness/grade/grade_rubric.h"
+#include "harness/grade/grade_student.h"
+
+namespace glc {
+
+std::string class_csv(const Rubric& rubric, const std::vector<StudentGrade>& grades);
+
+// A field quoted when it holds a comma, a quote or a line break, quotes doubled (RFC 4180).
+std::string csv_field(const std::string& text);
+
+}  // namespace glc

@@ -1,0 +1,216 @@
+#include "harness/grade/grade_rubric.h"
+
+#include <filesystem>
+#include <map>
+#include <optional>
+
+#include "harness/backends/backend.h"
+#include "harness/backends/catalog.h"
+#include "harness/case/case_files.h"
+#include "harness/case/key_spec.h"
+#include "harness/case/reading.h"
+#include "harness/case/validate.h"
+#include "harness/case/yaml_reader.h"
+
+namespace glc {
+namespace {
+
+namespace fs = std::filesystem;
+
+Field field(std::string name, Kind kind, std::string doc, bool required = false) {
+  Spec s;
+  s.kind = kind;
+  s.doc = std::move(doc);
+  return {std::move(name), std::move(s), required};
+}
+
+Field ranged(std::string name, Kind kind, std::string doc, Range range, bool required = false) {
+  Field f = field(std::move(name), kind, std::move(doc), required);
+  f.spec.range = std::move(range);
+  return f;
+}
+
+Range between(double min, double max) {
+  Range r;
+  r.min = min;
+  r.max = max;
+  return r;
+}
+
+Field backend_field() {
+  Field f = field("expected", Kind::enumeration, "the backend the student's image must match");
+  f.spec.values = known_backend_names();
+  return f;
+}
+
+Spec object(std::vector<Field> fields) {
+  Spec s;
+  s.kind = Kind::object;
+  s.fields = std::move(fields);
+  return s;
+}
+
+// The rubric's vocabulary, checked by the case loader's validator (validate.h).
+const Spec& rubric_spec() {
+  static const Spec spec = [] {
+    Spec item =
+        object({field("case", Kind::string, "a case file"),
+                field("folder", Kind::string, "every case under a folder"), backend_field(),
+                ranged("threshold", Kind::integer, "LSB per channel", between(0, 255)),
+                ranged("edge", Kind::integer, "edge excuse radius", between(0, 64)),
+                ranged("points", Kind::number, "points for a pass", between(0, 1e6), true)});
+    item.exactly_one_of = {"case", "folder"};
+    Spec items;
+    items.kind = Kind::list;
+    items.element = {item};
+    items.min_length = 1;
+    Range timeout = between(0, 3600);
+    timeout.exclusive_min = true;
+    // The top level's required keys are checked by require_keys, in a rubric's words.
+    return object({field("title", Kind::string, "the assignment"),
+                   {"shaders",
+                    object({field("vertex", Kind::string, "vertex shader file", true),
+                            field("fragment", Kind::string, "fragment shader file", true)}),
+                    false},
+                   ranged("timeout", Kind::number, "seconds per render", timeout),
+                   backend_field(),
+                   {"items", items, false}});
+  }();
+  return spec;
+}
+
+void require_keys(const YAML::Node& root, const std::string& file) {
+  for (const char* key : {"title", "shaders", "items"})
+    if (!root[key])
+      fail_at(file, root, std::string("the rubric is missing required key '") + key + "'");
+}
+
+// A shader name is a path inside the submission folder.
+std::string shader_name(const std::string& file, const YAML::Node& node) {
+  const fs::path p(node.Scalar());
+  for (const fs::path& part : p)
+    if (part == "..") fail_at(file, node, "a shader file must stay inside the submission folder");
+  if (p.is_absolute() || p.empty())
+    fail_at(file, node,
+            "a shader file is a path inside the submission folder, got '" + node.Scalar() + "'");
+  return p.lexically_normal().string();
+}
+
+struct Found {
+  fs::path root;  // beside the rubric or the cases root: case names are relative to it
+  fs::path path;
+};
+
+class ItemReader {
+ public:
+  ItemReader(const std::string& file, const std::string& cases_root)
+      : file_(file), cases_root_(cases_root) {
+    roots_ = {fs::path(file).parent_path(), fs::path(cases_root)};
+    if (roots_[0].empty()) roots_[0] = ".";
+  }
+
+  void read(const YAML::Node& item, const std::string& default_expected, Rubric& rubric) {
+    const YAML::Node expected_node = item["expected"];
+    if (!expected_node && default_expected.empty())
+      fail_at(file_, item, "item has no 'expected' backend and the rubric gives no default");
+    RubricItem base;
+    base.expected = expected_node ? expected_node.Scalar() : default_expected;
+    base.tolerance.threshold = value_or(item, "threshold", 1, number_of);
+    base.tolerance.edge = value_or(item, "edge", 1, number_of);
+    const double points = number_of(item["points"]);
+    const YAML::Node at = item["case"] ? item["case"] : item["folder"];
+    const std::vector<Found> cases = item["case"] ? std::vector<Found>{find_case(at)} : folder(at);
+    for (const Found& c : cases) {
+      RubricItem r = base;
+      r.loaded = load_case(c.path.string(), c.root.string(), backend_vocabulary());
+      r.points = points / static_cast<double>(cases.size());
+      check(r, at, expected_node ? expected_node : at);
+      rubric.items.push_back(std::move(r));
+    }
+  }
+
+ private:
+  std::string where() const {
+    return "beside the rubric (" + roots_[0].string() + "/) or under " + cases_root_ + "/";
+  }
+
+  std::optional<Found> find(const std::string& relative, bool directory) const {
+    const fs::path rel(relative);
+    if (rel.is_absolute()) return Found{rel.parent_path(), rel};
+    for (const fs::path& root : roots_) {
+      const fs::path p = (root / rel).lexically_normal();
+      if (directory ? fs::is_directory(p) : fs::is_regular_file(p)) return Found{root, p};
+    }
+    return std::nullopt;
+  }
+
+  Found find_case(const YAML::Node& node) const {
+    const std::string name = node.Scalar();
+    if (auto f = find(name, false)) return *f;
+    if (!name.ends_with(".yaml"))
+      if (auto f = find(name + ".yaml", false)) return *f;
+    fail_at(file_, node, "case '" + name + "' not found " + where());
+  }
+
+  std::vector<Found> folder(const YAML::Node& node) const {
+    const std::optional<Found> dir = find(node.Scalar(), true);
+    if (!dir) fail_at(file_, node, "folder '" + node.Scalar() + "' not found " + where());
+    std::vector<Found> cases;
+    for (const std::string& f : discover_case_files({dir->path.string()}))
+      cases.push_back({dir->root, f});
+    if (cases.empty()) fail_at(file_, node, "folder '" + node.Scalar() + "' holds no case");
+    return cases;
+  }
+
+  void check(const RubricItem& r, const YAML::Node& case_node, const YAML::Node& expected_node) {
+    if (cannot_render(r.expected, r.loaded.expect.reference_only))
+      fail_at(file_, expected_node,
+              "case '" + r.loaded.name + "' uses specular_model: reflection, which " + r.expected +
+                  " cannot render; expect a reference backend");
+    const auto [seen, fresh] = seen_.emplace(r.loaded.name, location_of(case_node).line);
+    if (!fresh)
+      fail_at(file_, case_node,
+              "case '" + r.loaded.name + "' is already graded by the item on line " +
+                  std::to_string(seen->second));
+  }
+
+  const std::string& file_;
+  std::string cases_root_;
+  std::vector<fs::path> roots_;
+  std::map<std::string, int> seen_;  // case name -> rubric line of its item
+};
+
+}  // namespace
+
+double Rubric::max_points() const {
+  double total = 0;
+  for (const RubricItem& i : items) total += i.points;
+  return total;
+}
+
+Rubric load_rubric(const std::string& path, const std::string& cases_root) {
+  if (!fs::is_regular_file(path)) throw CaseError(path, 1, 1, "cannot read the rubric file");
+  const YAML::Node root = read_case_yaml(path);
+  if (!root.IsMap()) {
+    const Location l = location_of(root);
+    throw CaseError(path, l.line, l.column,
+                    "a rubric must be a mapping of keys (title, shaders, items, ...)");
+  }
+  validate_node(root, rubric_spec(), path, backend_vocabulary());
+  require_keys(root, path);
+  Rubric rubric;
+  rubric.path = path;
+  rubric.title = root["title"].Scalar();
+  rubric.vertex_shader = shader_name(path, root["shaders"]["vertex"]);
+  rubric.fragment_shader = shader_name(path, root["shaders"]["fragment"]);
+  if (rubric.vertex_shader == rubric.fragment_shader)
+    fail_at(path, root["shaders"], "the vertex and fragment shaders must be different files");
+  rubric.timeout_seconds = value_or(root, "timeout", rubric.timeout_seconds, number_of);
+  const std::string default_expected = root["expected"] ? root["expected"].Scalar() : "";
+  ItemReader reader(path, cases_root);
+  for (const YAML::Node& item : root["items"]) reader.read(item, default_expected, rubric);
+  if (rubric.max_points() <= 0) fail_at(path, root["items"], "the items' points add up to 0");
+  return rubric;
+}
+
+}  // namespace glc

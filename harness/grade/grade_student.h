@@ -1,0 +1,53 @@
+// Grades one submission against a rubric: each item's case rendered with the student's shaders
+// (glsl:VERT,FRAG in a child process, with the rubric's timeout), compared with the item's
+// expected image, points for a pass. Writes the images under the student's report folder and
+// returns records shaped like `glconform run`'s, so the suite's report writers show them.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "harness/backends/backend.h"
+#include "harness/grade/grade_rubric.h"
+#include "harness/isolation/isolated_render.h"
+#include "harness/report/record.h"
+
+namespace glc {
+
+// The student's status in class.csv, worst first when several apply: a missing shader, then a
+// compile (or link) error, a timeout, a crash, a failure of the grader itself, else graded.
+enum class GradeStatus { missing, compile_error, timeout, crash, error, graded };
+
+const char* grade_status_name(GradeStatus status);  // "compile_error", ...
+
+struct Submission {
+  std::string student;  // the folder's name
+  std::filesystem::path folder;
+};
+
+struct ItemGrade {
+  bool passed = false;  // the comparer's verdict: pass, or differences all excused on edges
+  double points = 0;
+  int max_difference = -1;  // LSB; -1 when no image was compared
+};
+
+struct StudentGrade {
+  std::string student;
+  GradeStatus status = GradeStatus::graded;
+  std::string note;  // why the status is not graded, in one line
+  double points = 0;
+  double max_points = 0;
+  std::vector<ItemGrade> items;  // in rubric order
+  std::vector<ComparisonRecord> records;
+
+  double percent() const { return max_points > 0 ? 100 * points / max_points : 0; }
+};
+
+// expected[i] is rubric.items[i]'s expected render (with an image). Images go under report_dir;
+// the records' paths are relative to it.
+StudentGrade grade_student(const Rubric& rubric, const std::vector<RenderResult>& expected,
+                           const Submission& submission, const std::filesystem::path& report_dir,
+                           const IsolationOptions& isolation);
+
+}  // namespace glc

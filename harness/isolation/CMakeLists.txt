@@ -1,0 +1,1 @@
+glc_folder_library(glc_isolation LINK glc_backends glc_case glc_image glc_text)

@@ -1,0 +1,179 @@
+#include "harness/isolation/isolated_render.h"
+
+#include <sys/wait.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "harness/backends/catalog.h"
+#include "harness/image/png_io.h"
+#include "harness/image/raw_image.h"
+#include "harness/isolation/child_process.h"
+#include "harness/isolation/render_info.h"
+#include "harness/isolation/worker_request.h"
+
+extern char** environ;
+
+namespace glc {
+namespace {
+
+namespace fs = std::filesystem;
+using Kind = RenderFailure::Kind;
+
+std::string seconds_text(double seconds) {
+  std::ostringstream s;
+  s << seconds;
+  return s.str();
+}
+
+// The child's stderr after a message of ours, when it said anything.
+std::string with_stderr(std::string message, const std::string& child_stderr) {
+  return child_stderr.empty() ? message : message + "\n" + child_stderr;
+}
+
+RenderResult failure(Kind kind, std::string message) {
+  RenderResult r;
+  r.failure = RenderFailure{kind, std::move(message)};
+  return r;
+}
+
+bool starts_with(const std::string& s, const char* prefix) {
+  return s.rfind(prefix, 0) == 0;
+}
+
+// What one worker left: its info file and image for a normal exit, its stderr otherwise. The
+// worker writes the raw image format; a stand-in program (a test's) may leave a PNG instead.
+RenderResult collect(int status, const std::string& dir, const std::string& child_stderr) {
+  if (WIFSIGNALED(status))
+    return failure(Kind::crash, with_stderr(signal_text(status), child_stderr));
+  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::optional<RenderResult> info = read_render_info(dir + "/info.txt");
+  if (!info)
+    return failure(Kind::other, with_stderr("the render exited with code " + std::to_string(code) +
+                                                " and left no result",
+                                            child_stderr));
+  if (code == 0 && !info->failure) {
+    try {
+      const std::string raw = dir + "/image.rgba";
+      info->image = fs::exists(raw) ? read_raw_image(raw) : read_png(dir + "/image.png");
+    } catch (const std::exception& e) {
+      info->failure = RenderFailure{Kind::other, e.what()};
+    }
+  }
+  return *info;
+}
+
+struct WorkerResult {
+  RenderResult result;
+  std::vector<double> timed_seconds;  // with a repeat: each timed render's
+};
+
+std::vector<double> read_times(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<double> seconds;
+  for (double s = 0; in >> s;) seconds.push_back(s);
+  return seconds;
+}
+
+// Starts the worker for `request` (its result_dir a fresh TempDir) and waits at most `timeout`.
+WorkerResult run_worker(WorkerRequest request, const IsolationOptions& options, double timeout) {
+  if (find_backend(request.backend) == nullptr)
+    return {failure(Kind::other, "unknown backend '" + request.backend +
+                                     "' (known: " + known_backend_list() + ")"),
+            {}};
+  const TempDir dir("glconform-render");
+  if (dir.path().empty()) return {failure(Kind::other, "cannot make a temporary directory"), {}};
+  request.result_dir = dir.path();
+  request.address_space_mib = options.address_space_mib;
+  request.egl_device = options.egl_device;
+  std::vector<std::string> args = {
+      options.program.empty() ? default_worker_program() : options.program, "worker"};
+  for (std::string& a : worker_arguments(request)) args.push_back(std::move(a));
+  const auto start = std::chrono::steady_clock::now();
+  const ChildOutcome child = run_child(
+      std::move(args), child_environment(request.backend, options.egl_device), dir.path(), timeout);
+  if (!child.start_error.empty()) return {failure(Kind::other, child.start_error), {}};
+  if (!child.wait_status)
+    return {failure(Kind::timeout, with_stderr("no result after " + seconds_text(timeout) +
+                                                   " s; the render was killed",
+                                               child.stderr_text)),
+            {}};
+  WorkerResult w{collect(*child.wait_status, dir.path(), child.stderr_text), {}};
+  if (w.result.seconds == 0)
+    w.result.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (request.repeat > 0 && !w.result.failure) {
+    w.timed_seconds = read_times(dir.path() + "/times.txt");
+    if (static_cast<int>(w.timed_seconds.size()) != request.repeat)
+      w.result =
+          failure(Kind::other, "the worker reported " + std::to_string(w.timed_seconds.size()) +
+                                   " times, expected " + std::to_string(request.repeat));
+  }
+  return w;
+}
+
+}  // namespace
+
+std::string default_worker_program() {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path worker = self.parent_path() / "glconform-worker";
+    if (fs::exists(worker, ec)) return worker.string();
+  }
+  return "/proc/self/exe";
+}
+
+bool needs_isolation(const std::string& backend) {
+  const CatalogRow* row = find_backend(backend);
+  return row == nullptr || row->isolated;  // render_isolated refuses an unknown name
+}
+
+std::vector<std::string> child_environment(const std::string& backend,
+                                           std::optional<int> egl_device) {
+  std::vector<std::string> env;
+  for (char** e = environ; *e != nullptr; ++e) {
+    const std::string entry = *e;
+    if (starts_with(entry, "GALLIUM_DRIVER=") || starts_with(entry, "LIBGL_ALWAYS_SOFTWARE="))
+      continue;
+    env.push_back(entry);
+  }
+  const CatalogRow* row = find_backend(backend);
+  if (row == nullptr || row->gallium_driver.empty()) return env;
+  if (row->takes_egl_device && egl_device.has_value()) return env;  // the device chooses
+  env.push_back("GALLIUM_DRIVER=" + std::string(row->gallium_driver));
+  if (row->software_egl) env.push_back("LIBGL_ALWAYS_SOFTWARE=1");
+  return env;
+}
+
+RenderResult render_isolated(const std::string& case_path, const std::string& backend,
+                             const IsolationOptions& options) {
+  WorkerRequest request;
+  request.case_path = case_path;
+  request.backend = backend;
+  return run_worker(std::move(request), options, options.timeout_seconds).result;
+}
+
+TimedRender time_isolated(const std::string& case_path, const std::string& backend, int repeat,
+                          const std::optional<FramebufferSize>& size,
+                          const IsolationOptions& options) {
+  WorkerRequest request;
+  request.case_path = case_path;
+  request.backend = backend;
+  request.repeat = repeat;
+  request.size = size;
+  WorkerResult w = run_worker(std::move(request), options, options.timeout_seconds * (repeat + 1));
+  TimedRender t;
+  if (w.result.failure) {
+    t.failure = std::move(w.result.failure);
+    return t;
+  }
+  t.renderer = w.result.renderer;
+  t.seconds = std::move(w.timed_seconds);
+  t.image = std::move(w.result.image);
+  return t;
+}
+
+}  // namespace glc

@@ -1,0 +1,51 @@
+// One render, or one timing run, of a case by one backend in a child process, so that a driver
+// crash or an endless shader loop becomes a result (crash, timeout) instead of ending the suite
+// (docs/architecture.md "backends/"). The child is a worker (worker_request.h has the protocol,
+// worker.h the child's side), run with stdin from /dev/null, stdout and stderr into files, and
+// GALLIUM_DRIVER (and, for EGL's default device, LIBGL_ALWAYS_SOFTWARE=1) set in its
+// environment as the backend's catalog row says: Mesa reads them once per process.
+//
+// What every product calls, per case x backend:
+//   if (needs_isolation(backend)) result = render_isolated(case_path, backend, options);
+//   else                          result = make_backend(backend)->render(scene);
+// Neither function throws for anything the child does; every outcome is a result.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "harness/backends/backend.h"
+#include "harness/isolation/timing.h"
+
+namespace glc {
+
+struct IsolationOptions {
+  double timeout_seconds = 30;    // then the child is killed (SIGKILL): Kind::timeout
+  long address_space_mib = 4096;  // the child's RLIMIT_AS
+  std::optional<int> egl_device;  // egl only: render on EGL device N
+  // The child program: empty means glconform-worker beside this executable (which starts
+  // without OpenImageIO), else this executable itself. Tests pass their own.
+  std::string program;
+};
+
+// The program an empty IsolationOptions::program stands for.
+std::string default_worker_program();
+
+// False for the reference backends, which need no GL and cannot crash a driver.
+bool needs_isolation(const std::string& backend);
+
+RenderResult render_isolated(const std::string& case_path, const std::string& backend,
+                             const IsolationOptions& options = {});
+
+// One warm-up and `repeat` timed renders in one worker, so the warm-up warms what the timed
+// renders then use; the deadline is the options' timeout for each of the repeat + 1 renders.
+TimedRender time_isolated(const std::string& case_path, const std::string& backend, int repeat,
+                          const std::optional<FramebufferSize>& size,
+                          const IsolationOptions& options = {});
+
+// The environment the child of `backend` runs with: the parent's, with GALLIUM_DRIVER and
+// LIBGL_ALWAYS_SOFTWARE replaced as the backend needs.
+std::vector<std::string> child_environment(const std::string& backend,
+                                           std::optional<int> egl_device);
+
+}  // namespace glc

@@ -1,0 +1,83 @@
+#include "harness/isolation/worker.h"
+
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+#include "harness/backends/catalog.h"
+#include "harness/case/load_case.h"
+#include "harness/image/raw_image.h"
+#include "harness/isolation/child_process.h"
+#include "harness/isolation/render_info.h"
+#include "harness/isolation/timing.h"
+#include "harness/isolation/worker_request.h"
+
+namespace glc {
+namespace {
+
+constexpr int kOk = 0, kFailed = 1, kBadInput = 2, kNotSupported = 3;
+
+void write_times(const std::string& path, const std::vector<double>& seconds) {
+  std::ofstream out(path);
+  out.precision(9);
+  for (const double s : seconds) out << s << "\n";
+  out.flush();
+  if (!out) throw std::runtime_error(path + ": cannot write the times");
+}
+
+// The render or renders the request asks for, as one RenderResult (the last image, the first
+// failure) and the timed seconds.
+RenderResult render(Backend& backend, const Scene& scene, const WorkerRequest& request,
+                    std::vector<double>& timed_seconds) {
+  if (request.repeat == 0) return backend.render(scene);
+  TimedRender t = time_renders(backend, scene, request.repeat);
+  RenderResult r;
+  r.failure = std::move(t.failure);
+  r.renderer = t.renderer;
+  r.image = std::move(t.image);
+  timed_seconds = std::move(t.seconds);
+  return r;
+}
+
+}  // namespace
+
+int worker_main(const std::vector<std::string>& args) {
+  if (!die_with_parent()) return kFailed;
+  WorkerRequest request;
+  LoadedCase loaded;
+  std::unique_ptr<Backend> backend;
+  try {
+    request = parse_worker_arguments(args);
+    BackendRequest wanted{request.backend};
+    wanted.egl_device = request.egl_device;
+    backend = make_backend(wanted);
+    if (!backend)
+      throw std::invalid_argument("unknown backend '" + request.backend +
+                                  "' (known: " + known_backend_list() + ")");
+    loaded = load_case(request.case_path, "cases", backend_vocabulary());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "glconform worker: %s\n", e.what());
+    return kBadInput;
+  }
+  apply_size(loaded.scene, request.size);
+  try {
+    limit_own_address_space(request.address_space_mib);  // before Mesa is loaded
+    std::vector<double> timed_seconds;
+    const RenderResult result = render(*backend, loaded.scene, request, timed_seconds);
+    const std::string dir = request.result_dir;
+    if (!result.failure) {
+      if (request.repeat > 0) write_times(dir + "/times.txt", timed_seconds);
+      write_raw_image(dir + "/image.rgba", *result.image);
+    }
+    write_render_info(dir + "/info.txt", result);
+    if (!result.failure) return kOk;
+    std::fprintf(stderr, "%s: %s: %s\n", request.backend.c_str(),
+                 failure_kind_name(result.failure->kind), result.failure->message.c_str());
+    return result.failure->kind == RenderFailure::Kind::not_supported ? kNotSupported : kFailed;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "glconform worker: %s\n", e.what());
+    return kFailed;
+  }
+}
+
+}  // namespace glc

@@ -1,0 +1,92 @@
+#include "harness/isolation/worker_request.h"
+
+#include <stdexcept>
+
+#include "harness/text/numbers.h"
+
+namespace glc {
+namespace {
+
+constexpr int kMaxSide = 8192;  // the loader's limit on `size` (cases/README.md)
+
+long positive(const std::string& option, const std::string& text) {
+  const std::optional<long> n = whole_number(text);
+  if (!n || *n < 1)
+    throw std::invalid_argument(option + " must be a whole number >= 1, got '" + text + "'");
+  return *n;
+}
+
+}  // namespace
+
+FramebufferSize parse_size(const std::string& option, const std::string& text) {
+  const std::size_t x = text.find('x');
+  const std::optional<long> w = whole_number(text.substr(0, x));
+  const std::optional<long> h =
+      x == std::string::npos ? std::nullopt : whole_number(text.substr(x + 1));
+  if (!w || !h || *w < 1 || *h < 1 || *w > kMaxSide || *h > kMaxSide)
+    throw std::invalid_argument(option + " must be WxH with each side in 1.." +
+                                std::to_string(kMaxSide) + " (e.g. 512x512), got '" + text + "'");
+  return {static_cast<int>(*w), static_cast<int>(*h)};
+}
+
+std::vector<std::string> worker_arguments(const WorkerRequest& r) {
+  std::vector<std::string> args = {r.case_path,
+                                   "--backend",
+                                   r.backend,
+                                   "--result",
+                                   r.result_dir,
+                                   "--address-space-mib",
+                                   std::to_string(r.address_space_mib)};
+  if (r.repeat > 0) {
+    args.push_back("--repeat");
+    args.push_back(std::to_string(r.repeat));
+  }
+  if (r.size) {
+    args.push_back("--size");
+    args.push_back(std::to_string(r.size->width) + "x" + std::to_string(r.size->height));
+  }
+  if (r.egl_device) {
+    args.push_back("--egl-device");
+    args.push_back(std::to_string(*r.egl_device));
+  }
+  return args;
+}
+
+WorkerRequest parse_worker_arguments(const std::vector<std::string>& args) {
+  WorkerRequest r;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (!a.starts_with("-")) {
+      if (!r.case_path.empty())
+        throw std::invalid_argument("one case at a time, got '" + r.case_path + "' and '" + a +
+                                    "'");
+      r.case_path = a;
+      continue;
+    }
+    if (i + 1 == args.size()) throw std::invalid_argument(a + " needs a value");
+    const std::string& v = args[++i];
+    if (a == "--backend")
+      r.backend = v;
+    else if (a == "--result")
+      r.result_dir = v;
+    else if (a == "--repeat")
+      r.repeat = static_cast<int>(positive(a, v));
+    else if (a == "--size")
+      r.size = parse_size(a, v);
+    else if (a == "--address-space-mib")
+      r.address_space_mib = positive(a, v);
+    else if (a == "--egl-device") {
+      const std::optional<long> device = whole_number(v);
+      if (!device || *device < 0)
+        throw std::invalid_argument("--egl-device expects a device index (0, 1, ...), got '" + v +
+                                    "'");
+      r.egl_device = static_cast<int>(*device);
+    } else
+      throw std::invalid_argument("unknown option '" + a + "'");
+  }
+  if (r.case_path.empty() || r.backend.empty() || r.result_dir.empty())
+    throw std::invalid_argument("a worker needs CASE, --backend and --result");
+  return r;
+}
+
+}  // namespace glc

@@ -1,0 +1,40 @@
+// The one protocol between glconform and its render workers (docs/architecture.md "Isolation of
+// Mesa renders"). The parent starts `PROGRAM worker CASE --backend B --result DIR [--repeat N]
+// [--size WxH] [--address-space-mib N] [--egl-device N]`, PROGRAM being glconform-worker beside
+// the executable (it starts without OpenImageIO) or glconform itself; the worker leaves in DIR
+//   info.txt     status, renderer, version, seconds, message (render_info.h);
+//   image.rgba   the (last) image (harness/image/raw_image.h);
+//   times.txt    with --repeat N: one line of seconds per timed render, the warm-up left out.
+// The arguments are built and parsed here only, so the child accepts exactly what the parent
+// passes.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "harness/isolation/timing.h"
+
+namespace glc {
+
+struct WorkerRequest {
+  std::string case_path;
+  std::string backend;
+  std::string result_dir;
+  int repeat = 0;                       // 0: render once; N: one warm-up, then N timed renders
+  std::optional<FramebufferSize> size;  // overrides the case's `size`
+  long address_space_mib = 4096;        // the worker's RLIMIT_AS, set before Mesa is loaded
+  std::optional<int> egl_device;        // egl only: render on EGL device N
+};
+
+// The arguments after `PROGRAM worker`.
+std::vector<std::string> worker_arguments(const WorkerRequest& request);
+
+// The inverse of worker_arguments. Throws std::invalid_argument naming what is wrong.
+WorkerRequest parse_worker_arguments(const std::vector<std::string>& args);
+
+// "512x512" -> {512, 512}; each side a whole number in 1..8192, as a case's `size` is.
+// Throws std::invalid_argument naming `option`.
+FramebufferSize parse_size(const std::string& option, const std::string& text);
+
+}  // namespace glc

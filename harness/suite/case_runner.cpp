@@ -1,0 +1,195 @@
+#include "harness/suite/case_runner.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "harness/compare/heatmap.h"
+#include "harness/image/png_io.h"
+#include "harness/isolation/render_case.h"
+#include "harness/report/feature_labels.h"
+#include "harness/report/stats_text.h"
+
+namespace glc {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Rendered {
+  RenderResult result;
+  RenderInfo info;
+};
+
+// A file name for a variant: user shader names (glsl:VERT,FRAG) carry path characters.
+std::string file_stem(const RenderVariant& v) {
+  std::string stem = v.softpipe_coverage ? v.backend + ".softpipe" : v.backend;
+  for (char& c : stem)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '.' && c != '_') c = '_';
+  return stem;
+}
+
+const char* kind_name(RenderFailure::Kind k) {
+  switch (k) {
+    case RenderFailure::Kind::not_supported:
+      return "not supported";
+    case RenderFailure::Kind::gl_error:
+      return "GL error";
+    case RenderFailure::Kind::compile_error:
+      return "compile error";
+    case RenderFailure::Kind::crash:
+      return "crash";
+    case RenderFailure::Kind::timeout:
+      return "timeout";
+    case RenderFailure::Kind::other:
+      return "error";
+  }
+  return "error";
+}
+
+Status failure_status(RenderFailure::Kind k) {
+  switch (k) {
+    case RenderFailure::Kind::not_supported:
+      return Status::not_supported;
+    case RenderFailure::Kind::crash:
+      return Status::crash;
+    case RenderFailure::Kind::timeout:
+      return Status::timeout;
+    default:
+      return Status::fail;
+  }
+}
+
+Rendered render_and_save(const LoadedCase& c, const RenderVariant& v, const fs::path& out_dir) {
+  Rendered r{render_variant(c, v), {}};
+  r.info = {v.label(), r.result.renderer, r.result.version, r.result.seconds, {}, {}};
+  if (r.result.failure) {
+    r.info.failure =
+        std::string(kind_name(r.result.failure->kind)) + ": " + r.result.failure->message;
+    return r;
+  }
+  const fs::path rel = fs::path("images") / c.name / (file_stem(v) + ".png");
+  try {
+    fs::create_directories((out_dir / rel).parent_path());
+    write_png((out_dir / rel).string(), *r.result.image);
+    r.info.image = rel.generic_string();
+  } catch (const std::exception& e) {
+    r.info.failure = std::string("image not written: ") + e.what();
+  }
+  return r;
+}
+
+// A failed render decides the status; the worse side wins when both failed.
+void judge_failed_render(ComparisonRecord& rec, const Rendered& e, const Rendered& a) {
+  for (const Rendered* side : {&e, &a}) {
+    if (!side->result.failure) continue;
+    const Status s = failure_status(side->result.failure->kind);
+    if (rec.message.empty() || severity(s) > severity(rec.status)) rec.status = s;
+    rec.message +=
+        (rec.message.empty() ? "" : "; ") + side->info.variant + " " + side->info.failure;
+  }
+}
+
+void write_comparison_images(ComparisonRecord& rec, const PlannedComparison& p,
+                             const Image& expected, const CompareResult& result,
+                             const fs::path& out_dir, const std::string& case_name) {
+  const std::string stem = file_stem(p.expected) + "--" + file_stem(p.actual);
+  const fs::path heat = fs::path("images") / case_name / (stem + ".heat.png");
+  const fs::path mask = fs::path("images") / case_name / (stem + ".mask.png");
+  write_png((out_dir / heat).string(), heatmap(expected, result));
+  write_mask_png((out_dir / mask).string(), result.width, result.height, result.error_mask);
+  rec.heatmap = heat.generic_string();
+  rec.error_mask = mask.generic_string();
+}
+
+// Known deviations turn a failure into expected-fail and a pass into unexpected-pass.
+void apply_deviation(ComparisonRecord& rec) {
+  if (rec.deviation_reason.empty()) return;
+  if (rec.status == Status::fail) {
+    rec.status = Status::expected_fail;  // the reason travels in deviation_reason, shown apart
+  } else if (rec.status == Status::pass) {
+    rec.status = Status::unexpected_pass;
+    rec.message = "known deviation no longer reproduces (" + rec.deviation_reason +
+                  "); remove it from the case; " + rec.message;
+  }
+}
+
+// The clear colour as the 8-bit value every backend stores (clamp, then round(c * 255)).
+std::array<std::uint8_t, 4> clear_rgba8(const Scene& scene) {
+  std::array<std::uint8_t, 4> out{};
+  for (int c = 0; c < 4; ++c)
+    out[c] = static_cast<std::uint8_t>(
+        std::nearbyint(std::clamp(scene.clear_color[c], 0.0, 1.0) * 255.0));
+  return out;
+}
+
+void judge_images(ComparisonRecord& rec, const PlannedComparison& p, const Image& expected,
+                  const Image& actual, const fs::path& out_dir, const LoadedCase& loaded) {
+  const std::string& case_name = loaded.name;
+  const auto start = std::chrono::steady_clock::now();
+  const CompareResult result = compare(expected, actual, p.tolerance);
+  rec.compare_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (result.verdict == Verdict::size_mismatch) {
+    rec.status = Status::fail;
+    rec.message = "size mismatch: expected " + std::to_string(expected.width) + "x" +
+                  std::to_string(expected.height) + ", actual " + std::to_string(actual.width) +
+                  "x" + std::to_string(actual.height);
+    return;
+  }
+  rec.compared = true;
+  rec.stats = result.stats;
+  rec.stats.coverage_mismatch =
+      count_coverage_mismatch(expected, actual, clear_rgba8(loaded.scene));
+  rec.status = result.verdict == Verdict::fail ? Status::fail : Status::pass;
+  rec.message = stats_text(result.stats, p.tolerance);
+  try {
+    write_comparison_images(rec, p, expected, result, out_dir, case_name);
+  } catch (const std::exception& e) {
+    rec.message += std::string("; heatmap not written: ") + e.what();
+  }
+}
+
+ComparisonRecord judge(const PlannedCase& planned, const PlannedComparison& p,
+                       const std::map<RenderVariant, Rendered>& renders, const fs::path& out_dir) {
+  ComparisonRecord rec;
+  rec.case_info = case_info_of(planned.loaded);
+  rec.tolerance = p.tolerance;
+  if (p.deviation) {
+    rec.deviation_reason = p.deviation->reason;
+    rec.deviation_evidence = p.deviation->evidence;
+  }
+  if (!p.not_supported.empty()) {
+    rec.expected.variant = p.expected.label();
+    rec.actual.variant = p.actual.label();
+    rec.status = Status::not_supported;
+    rec.message = p.not_supported;
+    return rec;
+  }
+  const Rendered& e = renders.at(p.expected);
+  const Rendered& a = renders.at(p.actual);
+  rec.expected = e.info;
+  rec.actual = a.info;
+  if (e.result.failure || a.result.failure)
+    judge_failed_render(rec, e, a);
+  else
+    judge_images(rec, p, *e.result.image, *a.result.image, out_dir, planned.loaded);
+  apply_deviation(rec);
+  return rec;
+}
+
+}  // namespace
+
+std::vector<ComparisonRecord> run_case(const PlannedCase& planned, const std::string& out_dir) {
+  std::map<RenderVariant, Rendered> renders;
+  for (const RenderVariant& v : planned.renders())
+    renders.emplace(v, render_and_save(planned.loaded, v, out_dir));
+  std::vector<ComparisonRecord> records;
+  for (const PlannedComparison& p : planned.comparisons)
+    records.push_back(judge(planned, p, renders, out_dir));
+  return records;
+}
+
+}  // namespace glc
