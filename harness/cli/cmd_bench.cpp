@@ -16,6 +16,7 @@
 #include "harness/case/case_files.h"
 #include "harness/case/load_case.h"
 #include "harness/cli/bench_options.h"
+#include "harness/cli/bad_input.h"
 #include "harness/cli/cli.h"
 #include "harness/report/atomic_file.h"
 
@@ -55,18 +56,12 @@ bool any_failure(const std::vector<BenchCase>& cases) {
 int cmd_bench(const Args& args) {
   BenchOptions options;
   std::vector<LoadedCase> loaded;
-  try {
-    options = parse_bench_options(args);
-    loaded = load_cases(options);
-  } catch (const CaseError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 2;
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "glconform bench: %s\n%s\n", e.what(), kUsage);
-    return 2;
-  }
-  for (const LoadedCase& c : loaded)
-    for (const CaseWarning& w : c.warnings) std::fprintf(stderr, "%s\n", w.to_string().c_str());
+  if (const auto exit = bad_input_exit("bench", kUsage, [&] {
+        options = parse_bench_options(args);
+        loaded = load_cases(options);
+      }))
+    return *exit;
+  for (const LoadedCase& c : loaded) print_warnings(c.warnings);
   try {
     std::vector<BenchCase> cases;
     for (const LoadedCase& c : loaded) cases.push_back(bench_case(c, options, stderr));

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "harness/backends/catalog.h"
+#include "harness/cli/bad_input.h"
 #include "harness/cli/cli.h"
 #include "harness/image/png_io.h"
 #include "harness/suite/goldens.h"
@@ -111,22 +112,15 @@ int update(const std::vector<GoldenCheck>& checks) {
 int cmd_goldens(const Args& args) {
   GoldenOptions o;
   std::vector<GoldenCheck> checks;
-  try {
-    o = parse(args);
-    if (o.update && running_in_ci()) {
-      std::fprintf(stderr,
-                   "glconform goldens --update: refused because CI=true; goldens are rewritten "
-                   "after review on a developer's machine, and only compared in CI\n");
-      return 2;
-    }
-    checks = check_all(o);
-  } catch (const CaseError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 2;
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "glconform goldens: %s\n%s\n", e.what(), kUsage);
-    return 2;
+  if (const auto exit = bad_input_exit("goldens", kUsage, [&] { o = parse(args); })) return *exit;
+  if (o.update && running_in_ci()) {
+    std::fprintf(stderr,
+                 "glconform goldens --update: refused because CI=true; goldens are rewritten "
+                 "after review on a developer's machine, and only compared in CI\n");
+    return kBadInputExit;
   }
+  if (const auto exit = bad_input_exit("goldens", kUsage, [&] { checks = check_all(o); }))
+    return *exit;
   try {
     return o.update ? update(checks) : report_check(checks);
   } catch (const std::exception& e) {

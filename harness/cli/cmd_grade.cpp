@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "harness/cli/bad_input.h"
 #include "harness/cli/cli.h"
 #include "harness/cli/grade_options.h"
 #include "harness/grade/grade_csv.h"
@@ -20,20 +21,13 @@ int cmd_grade(const Args& args) {
   GradeOptions options;
   Rubric rubric;
   std::vector<Submission> submissions;
-  try {
-    options = parse_grade_options(args);
-    rubric = load_rubric(options.rubric, options.cases_root);
-    submissions = find_submissions(options.submissions, options.out_dir);
-  } catch (const CaseError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 2;
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "glconform grade: %s\n%s\n", e.what(), kGradeUsage);
-    return 2;
-  }
-  for (const RubricItem& item : rubric.items)
-    for (const CaseWarning& w : item.loaded.warnings)
-      std::fprintf(stderr, "%s\n", w.to_string().c_str());
+  if (const auto exit = bad_input_exit("grade", kGradeUsage, [&] {
+        options = parse_grade_options(args);
+        rubric = load_rubric(options.rubric, options.cases_root);
+        submissions = find_submissions(options.submissions, options.out_dir);
+      }))
+    return *exit;
+  for (const RubricItem& item : rubric.items) print_warnings(item.loaded.warnings);
   std::vector<RenderResult> expected;
   try {
     expected = render_expected(rubric);

@@ -10,6 +10,7 @@
 
 #include "harness/backends/catalog.h"
 #include "harness/case/load_case.h"
+#include "harness/cli/bad_input.h"
 #include "harness/cli/cli.h"
 #include "harness/cli/render_args.h"
 #include "harness/image/png_io.h"
@@ -49,13 +50,11 @@ int cmd_render(const Args& argv) {
   if (!backend_for(args))
     return usage("unknown backend '" + args.backend + "' (known: " + known_backend_list() + ")");
   LoadedCase loaded;
-  try {
-    loaded = load_case(args.case_path, "cases", backend_vocabulary());
-  } catch (const CaseError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return kBadInput;
-  }
-  for (const CaseWarning& w : loaded.warnings) std::fprintf(stderr, "%s\n", w.to_string().c_str());
+  if (const auto exit = bad_input_exit("render", "", [&] {
+        loaded = load_case(args.case_path, "cases", backend_vocabulary());
+      }))
+    return *exit;
+  print_warnings(loaded.warnings);
   try {
     return report(args, needs_isolation(args.backend)
                             ? render_isolated(args.case_path, args.backend, args.isolation)

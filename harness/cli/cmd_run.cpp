@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "harness/cli/bad_input.h"
 #include "harness/cli/cli.h"
 #include "harness/cli/run_options.h"
 #include "harness/report/summary.h"
@@ -38,19 +39,12 @@ void print_summary(const RunReport& report, const std::string& junit) {
 int cmd_run(const Args& args) {
   RunOptions options;
   std::vector<PlannedCase> plan;
-  try {
-    options = parse_run_options(args);
-    plan = plan_run(options.selection);
-  } catch (const CaseError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 2;
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "glconform run: %s\n%s\n", e.what(), kUsage);
-    return 2;
-  }
-  for (const PlannedCase& c : plan)
-    for (const CaseWarning& w : c.loaded.warnings)
-      std::fprintf(stderr, "%s\n", w.to_string().c_str());
+  if (const auto exit = bad_input_exit("run", kUsage, [&] {
+        options = parse_run_options(args);
+        plan = plan_run(options.selection);
+      }))
+    return *exit;
+  for (const PlannedCase& c : plan) print_warnings(c.loaded.warnings);
   // An empty shard is normal in a CI matrix wider than a filtered suite; an empty selection
   // otherwise is a mistake in the paths or the filter.
   if (plan.empty() && options.selection.shard_count == 1) {
