@@ -15,8 +15,8 @@
 #include "harness/bench/bench_sweep.h"
 #include "harness/case/case_files.h"
 #include "harness/case/load_case.h"
-#include "harness/cli/bench_options.h"
 #include "harness/cli/bad_input.h"
+#include "harness/cli/bench_options.h"
 #include "harness/cli/cli.h"
 #include "harness/report/atomic_file.h"
 

@@ -50,9 +50,8 @@ int cmd_render(const Args& argv) {
   if (!backend_for(args))
     return usage("unknown backend '" + args.backend + "' (known: " + known_backend_list() + ")");
   LoadedCase loaded;
-  if (const auto exit = bad_input_exit("render", "", [&] {
-        loaded = load_case(args.case_path, "cases", backend_vocabulary());
-      }))
+  if (const auto exit = bad_input_exit(
+          "render", "", [&] { loaded = load_case(args.case_path, "cases", backend_vocabulary()); }))
     return *exit;
   print_warnings(loaded.warnings);
   try {
