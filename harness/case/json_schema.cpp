@@ -1,7 +1,7 @@
 #include "harness/case/json_schema.h"
 
-#include "harness/case/json_writer.h"
 #include "harness/case/key_spec.h"
+#include "harness/text/json.h"
 #include "scene/backend_names.h"
 
 namespace glc {

@@ -2,6 +2,7 @@
 
 #include "harness/case/key_spec.h"
 #include "harness/case/validate.h"
+#include "harness/text/numbers.h"
 
 namespace glc {
 
@@ -24,12 +25,6 @@ std::string Range::describe() const {
   }
   if (also) text += " or " + format_number(*also);
   return text;
-}
-
-std::string format_number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", v);
-  return buffer;
 }
 
 }  // namespace glc

@@ -8,6 +8,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "harness/case/key_spec.h"
+#include "harness/text/numbers.h"
 #include "scene/backend_names.h"
 
 namespace glc {
@@ -22,8 +23,5 @@ struct Location {
   int column = 1;
 };
 Location location_of(const YAML::Node& node);
-
-// A number for messages: as short as it reads ("120", "0.5", "1e+30").
-std::string format_number(double v);
 
 }  // namespace glc

@@ -1,106 +1,116 @@
 #include "harness/report/json_report.h"
 
-#include <cmath>
-#include <cstdio>
 #include <map>
 
 #include "harness/report/stats_text.h"
-#include "harness/text/escape.h"
+#include "harness/text/json.h"
 
 namespace glc {
 namespace {
 
-std::string number(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
+Json text_or_null(const std::string& s) {
+  return s.empty() ? Json::null() : Json::string(s);
 }
 
-std::string string_array(const std::vector<std::string>& items) {
-  std::string out = "[";
-  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + json_string(items[i]);
-  return out + "]";
+Json string_array(const std::vector<std::string>& items) {
+  Json list = Json::array();
+  for (const std::string& s : items) list.push(Json::string(s));
+  return list;
 }
 
-std::string rgba_array(const std::array<std::uint8_t, 4>& c) {
-  return "[" + std::to_string(c[0]) + ", " + std::to_string(c[1]) + ", " + std::to_string(c[2]) +
-         ", " + std::to_string(c[3]) + "]";
+Json rgba_array(const std::array<std::uint8_t, 4>& c) {
+  Json list = Json::array();
+  for (const std::uint8_t v : c) list.push(Json::number(v));
+  return list;
 }
 
-std::string render_json(const RenderInfo& r) {
-  return "{\"variant\": " + json_string(r.variant) + ", \"renderer\": " + json_string(r.renderer) +
-         ", \"version\": " + json_string(r.version) + ", \"seconds\": " + number(r.seconds) +
-         ", \"image\": " + (r.image.empty() ? "null" : json_string(r.image)) +
-         ", \"failure\": " + (r.failure.empty() ? "null" : json_string(r.failure)) + "}";
+Json render_json(const RenderInfo& r) {
+  Json j = Json::object();
+  j.set("variant", Json::string(r.variant));
+  j.set("renderer", Json::string(r.renderer));
+  j.set("version", Json::string(r.version));
+  j.set("seconds", Json::number(r.seconds));
+  j.set("image", text_or_null(r.image));
+  j.set("failure", text_or_null(r.failure));
+  return j;
 }
 
-std::string stats_json(const CompareStats& s) {
-  return "{\"max_difference\": " + std::to_string(s.max_difference) +
-         ", \"worst_pixel\": {\"x\": " + std::to_string(s.worst.x) +
-         ", \"y\": " + std::to_string(s.worst.y) +
-         ", \"coordinates\": \"GL window, y up\", \"expected\": " + rgba_array(s.worst.expected) +
-         ", \"actual\": " + rgba_array(s.worst.actual) + "}, \"mean\": " + number(s.mean) +
-         ", \"rmse\": " + number(s.rmse) + ", \"psnr\": " + number(s.psnr) +
-         ", \"compared\": " + std::to_string(s.compared) +
-         ", \"undefined\": " + std::to_string(s.undefined) +
-         ", \"over_threshold\": " + std::to_string(s.over_threshold) +
-         ", \"edge_excused\": " + std::to_string(s.edge_excused) +
-         ", \"failing\": " + std::to_string(s.failing) +
-         ", \"coverage_mismatch\": " + std::to_string(s.coverage_mismatch) +
-         ", \"failing_share\": " + number(s.failing_share()) + "}";
+Json stats_json(const CompareStats& s) {
+  Json worst = Json::object();
+  worst.set("x", Json::number(s.worst.x));
+  worst.set("y", Json::number(s.worst.y));
+  worst.set("coordinates", Json::string("GL window, y up"));
+  worst.set("expected", rgba_array(s.worst.expected));
+  worst.set("actual", rgba_array(s.worst.actual));
+  Json j = Json::object();
+  j.set("max_difference", Json::number(s.max_difference));
+  j.set("worst_pixel", std::move(worst));
+  j.set("mean", Json::number(s.mean));
+  j.set("rmse", Json::number(s.rmse));
+  j.set("psnr", Json::number(s.psnr));
+  j.set("compared", Json::number(static_cast<double>(s.compared)));
+  j.set("undefined", Json::number(static_cast<double>(s.undefined)));
+  j.set("over_threshold", Json::number(static_cast<double>(s.over_threshold)));
+  j.set("edge_excused", Json::number(static_cast<double>(s.edge_excused)));
+  j.set("failing", Json::number(static_cast<double>(s.failing)));
+  j.set("coverage_mismatch", Json::number(static_cast<double>(s.coverage_mismatch)));
+  j.set("failing_share", Json::number(s.failing_share()));
+  return j;
 }
 
-std::string record_json(const ComparisonRecord& r) {
+Json record_json(const ComparisonRecord& r) {
   const CaseInfo& c = r.case_info;
-  std::string out =
-      "    {\"case\": " + json_string(c.name) + ", \"case_file\": " + json_string(c.path) +
-      ", \"description\": " + json_string(c.description) + ", \"tags\": " + string_array(c.tags) +
-      ", \"features\": " + string_array(c.features);
-  out += ",\n     \"status\": " + json_string(status_name(r.status)) +
-         ", \"message\": " + json_string(r.message) +
-         ", \"threshold\": " + std::to_string(r.tolerance.threshold) +
-         ", \"edge\": " + std::to_string(r.tolerance.edge);
-  out += ",\n     \"expected\": " + render_json(r.expected);
-  out += ",\n     \"actual\": " + render_json(r.actual);
-  out += ",\n     \"stats\": " + (r.compared ? stats_json(r.stats) : std::string("null"));
-  out += ",\n     \"compare_seconds\": " + number(r.compare_seconds) +
-         ", \"heatmap\": " + (r.heatmap.empty() ? "null" : json_string(r.heatmap)) +
-         ", \"error_mask\": " + (r.error_mask.empty() ? "null" : json_string(r.error_mask));
-  out += ",\n     \"known_deviation\": " +
-         (r.deviation_reason.empty()
-              ? std::string("null")
-              : "{\"reason\": " + json_string(r.deviation_reason) +
-                    ", \"evidence\": " + json_string(r.deviation_evidence) + "}");
-  return out + "}";
+  Json j = Json::object();
+  j.set("case", Json::string(c.name));
+  j.set("case_file", Json::string(c.path));
+  j.set("description", Json::string(c.description));
+  j.set("tags", string_array(c.tags));
+  j.set("features", string_array(c.features));
+  j.set("status", Json::string(status_name(r.status)));
+  j.set("message", Json::string(r.message));
+  j.set("threshold", Json::number(r.tolerance.threshold));
+  j.set("edge", Json::number(r.tolerance.edge));
+  j.set("expected", render_json(r.expected));
+  j.set("actual", render_json(r.actual));
+  j.set("stats", r.compared ? stats_json(r.stats) : Json::null());
+  j.set("compare_seconds", Json::number(r.compare_seconds));
+  j.set("heatmap", text_or_null(r.heatmap));
+  j.set("error_mask", text_or_null(r.error_mask));
+  Json deviation = Json::null();
+  if (!r.deviation_reason.empty()) {
+    deviation = Json::object();
+    deviation.set("reason", Json::string(r.deviation_reason));
+    deviation.set("evidence", Json::string(r.deviation_evidence));
+  }
+  j.set("known_deviation", std::move(deviation));
+  return j;
 }
 
-std::string counts_json(const RunReport& report) {
+Json counts_json(const RunReport& report) {
   std::map<Status, int> counts;
   for (const ComparisonRecord& r : report.records) ++counts[r.status];
-  std::string out = "{";
-  for (const Status s : kAllStatuses)
-    out += std::string(s == Status::pass ? "" : ", ") + json_string(status_name(s)) + ": " +
-           std::to_string(counts[s]);
-  return out + "}";
+  Json j = Json::object();
+  for (const Status s : kAllStatuses) j.set(status_name(s), Json::number(counts[s]));
+  return j;
 }
 
 }  // namespace
 
 std::string results_json(const RunReport& report) {
-  std::string out = "{\n  \"tool\": \"glconform\",\n";
-  out += "  \"complete\": " + std::string(report.complete ? "true" : "false") + ",\n";
-  out += "  \"command\": " + json_string(report.command) + ",\n";
-  if (!report.headline.empty()) out += "  \"headline\": " + json_string(report.headline) + ",\n";
-  out += "  \"started_utc\": " + json_string(report.started_utc) + ",\n";
-  out += "  \"elapsed_seconds\": " + number(report.elapsed_seconds) + ",\n";
-  out += "  \"cases_total\": " + std::to_string(report.cases_total) + ",\n";
-  out += "  \"cases_done\": " + std::to_string(report.cases_done) + ",\n";
-  out += "  \"counts\": " + counts_json(report) + ",\n";
-  out += "  \"results\": [\n";
-  for (std::size_t i = 0; i < report.records.size(); ++i)
-    out += record_json(report.records[i]) + (i + 1 < report.records.size() ? ",\n" : "\n");
-  return out + "  ]\n}\n";
+  Json j = Json::object();
+  j.set("tool", Json::string("glconform"));
+  j.set("complete", Json::boolean(report.complete));
+  j.set("command", Json::string(report.command));
+  if (!report.headline.empty()) j.set("headline", Json::string(report.headline));
+  j.set("started_utc", Json::string(report.started_utc));
+  j.set("elapsed_seconds", Json::number(report.elapsed_seconds));
+  j.set("cases_total", Json::number(report.cases_total));
+  j.set("cases_done", Json::number(report.cases_done));
+  j.set("counts", counts_json(report));
+  Json results = Json::array();
+  for (const ComparisonRecord& r : report.records) results.push(record_json(r));
+  j.set("results", std::move(results));
+  return j.dump() + "\n";
 }
 
 }  // namespace glc

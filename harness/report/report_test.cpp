@@ -1,3 +1,4 @@
+#include <yaml-cpp/yaml.h>
 #include <catch2/catch.hpp>
 
 #include "harness/report/feature_labels.h"
@@ -90,9 +91,17 @@ TEST_CASE("results.json lists every record with status and counts") {
   CHECK(count(json, "\"case\": ") == 4);
   CHECK_THAT(json, Catch::Contains("\"complete\": true"));
   CHECK_THAT(json, Catch::Contains("\"status\": \"crash\""));
-  CHECK_THAT(json, Catch::Contains("\"pass\": 1, \"expected-fail\": 0"));
-  CHECK_THAT(json, Catch::Contains("\"worst_pixel\": {\"x\": 3, \"y\": 7"));
   CHECK_THAT(json, Catch::Contains("\"stats\": null"));  // the crash was never compared
+  // JSON is YAML 1.2: read it back as a consumer would.
+  const YAML::Node doc = YAML::Load(json);
+  CHECK(doc["counts"]["pass"].as<int>() == 1);
+  CHECK(doc["counts"]["expected-fail"].as<int>() == 0);
+  int with_worst_pixel = 0;
+  for (const YAML::Node& r : doc["results"])
+    if (r["stats"].IsMap() && r["stats"]["worst_pixel"]["x"].as<int>() == 3 &&
+        r["stats"]["worst_pixel"]["y"].as<int>() == 7)
+      ++with_worst_pixel;
+  CHECK(with_worst_pixel >= 1);
 }
 
 TEST_CASE("JUnit has one testcase per comparison, classname the case folder") {

@@ -1,7 +1,9 @@
-#include "harness/case/json_writer.h"
+#include "harness/text/json.h"
 
-#include "harness/case/validate.h"
+#include <cmath>
+
 #include "harness/text/escape.h"
+#include "harness/text/numbers.h"
 
 namespace glc {
 
@@ -23,6 +25,7 @@ Json Json::string(std::string s) {
 }
 
 Json Json::number(double v) {
+  if (!std::isfinite(v)) return null();
   Json j;
   j.type_ = Type::number;
   j.text_ = format_number(v);
@@ -33,6 +36,13 @@ Json Json::boolean(bool b) {
   Json j;
   j.type_ = Type::boolean;
   j.text_ = b ? "true" : "false";
+  return j;
+}
+
+Json Json::null() {
+  Json j;
+  j.type_ = Type::null;
+  j.text_ = "null";
   return j;
 }
 
@@ -54,6 +64,7 @@ std::string Json::dump(int indent) const {
       return json_string(text_);
     case Type::number:
     case Type::boolean:
+    case Type::null:
       return text_;
     case Type::array: {
       if (items_.empty()) return "[]";

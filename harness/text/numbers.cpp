@@ -1,6 +1,7 @@
 #include "harness/text/numbers.h"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace glc {
@@ -25,6 +26,12 @@ std::optional<double> finite_number(std::string_view text) {
   } catch (const std::exception&) {
   }
   return std::nullopt;
+}
+
+std::string format_number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.10g", v);
+  return buffer;
 }
 
 }  // namespace glc
