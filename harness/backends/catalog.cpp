@@ -35,46 +35,62 @@ std::unique_ptr<Backend> make_user_glsl(const BackendRequest& r) {
 using K = BackendKind;
 using D = DefaultComparison;
 
-// name, what, kind, user shaders, isolated, driver, software EGL, EGL device, reflection,
+// name, what, kind, user shaders, isolated, driver, software EGL, EGL device, capabilities,
 // modelled by, softpipe coverage, default comparison, its order, factory.
 const std::vector<CatalogRow> kRows = {
-    {"reference", "CPU reference, double, per-vertex lighting and shade_model", K::reference, false,
-     false, "", false, false, true, "", false, D::never, 0, make_reference},
-    {"reference-phong", "CPU reference, double, per-fragment lighting", K::reference, false, false,
-     "", false, false, true, "", false, D::never, 0, make_reference},
-    {"reference-float", "CPU reference, float, per-vertex lighting", K::reference, false, false, "",
-     false, false, true, "reference", false, D::reflection_cases, 1, make_reference},
-    {"reference-phong-float", "CPU reference, float, per-fragment lighting", K::reference, false,
-     false, "", false, false, true, "reference-phong", false, D::reflection_cases, 2,
+    {"reference", "CPU reference, double, per-vertex lighting and shade_model", K::reference,
+     false, false, "", false, false, {"double-precision", "reflection-specular"}, "", false,
+     D::never, 0, make_reference},
+    {"reference-phong", "CPU reference, double, per-fragment lighting", K::reference, false,
+     false, "", false, false,
+     {"double-precision", "per-fragment-lighting", "reflection-specular"}, "", false, D::never, 0,
      make_reference},
-    {"osmesa", "Mesa fixed function through OSMesa, llvmpipe", K::mesa_fixed_function, false, true,
-     "llvmpipe", false, false, false, "reference", false, D::every_case, 1, make_osmesa},
+    {"reference-float", "CPU reference, float, per-vertex lighting", K::reference, false, false,
+     "", false, false, {"reflection-specular"}, "reference", false, D::reflection_cases, 1,
+     make_reference},
+    {"reference-phong-float", "CPU reference, float, per-fragment lighting", K::reference, false,
+     false, "", false, false, {"per-fragment-lighting", "reflection-specular"}, "reference-phong",
+     false, D::reflection_cases, 2, make_reference},
+    {"osmesa", "Mesa fixed function through OSMesa, llvmpipe", K::mesa_fixed_function, false,
+     true, "llvmpipe", false, false, {"fixed-function"}, "reference", false, D::every_case, 1,
+     make_osmesa},
     {"osmesa-softpipe", "Mesa fixed function through OSMesa, softpipe", K::mesa_fixed_function,
-     false, true, "softpipe", false, false, false, "reference", true, D::every_case, 4,
-     make_osmesa_softpipe},
-    {"egl", "Mesa fixed function through EGL without a surface, llvmpipe", K::mesa_fixed_function,
-     false, true, "llvmpipe", true, true, false, "reference", false, D::every_case, 2, make_egl},
-    {"glsl-gouraud", "harness/shaders/ per-vertex program on OSMesa llvmpipe", K::glsl, false, true,
-     "llvmpipe", false, false, false, "reference", false, D::every_case, 3, make_glsl_gouraud},
-    {"glsl-phong", "harness/shaders/ per-fragment program on OSMesa llvmpipe", K::glsl, false, true,
-     "llvmpipe", false, false, false, "reference-phong", false, D::every_case, 5, make_glsl_phong},
+     false, true, "softpipe", false, false, {"fixed-function"}, "reference", true, D::every_case,
+     4, make_osmesa_softpipe},
+    {"egl", "Mesa fixed function through EGL without a surface, llvmpipe",
+     K::mesa_fixed_function, false, true, "llvmpipe", true, true, {"fixed-function"}, "reference",
+     false, D::every_case, 2, make_egl},
+    {"glsl-gouraud", "harness/shaders/ per-vertex program on OSMesa llvmpipe", K::glsl, false,
+     true, "llvmpipe", false, false, {"glsl-120"}, "reference", false, D::every_case, 3,
+     make_glsl_gouraud},
+    {"glsl-phong", "harness/shaders/ per-fragment program on OSMesa llvmpipe", K::glsl, false,
+     true, "llvmpipe", false, false, {"glsl-120", "per-fragment-lighting"}, "reference-phong",
+     false, D::every_case, 5, make_glsl_phong},
     {kUserShaderPrefix, "a user's shader pair glsl:VERT,FRAG on OSMesa llvmpipe", K::glsl, true,
-     true, "llvmpipe", false, false, true, "reference", false, D::never, 0, make_user_glsl},
+     true, "llvmpipe", false, false, {"glsl-120", "reflection-specular"}, "reference", false,
+     D::never, 0, make_user_glsl},
 };
+
+bool has(const CatalogRow& row, std::string_view capability) {
+  return std::find(row.capabilities.begin(), row.capabilities.end(), capability) !=
+         row.capabilities.end();
+}
+
+constexpr std::string_view kReflection = "reflection-specular";
 
 }  // namespace
 
 BackendCatalog::BackendCatalog(std::vector<CatalogRow> rows) : rows_(std::move(rows)) {
   for (const CatalogRow& row : rows_) {
     if (row.user_shaders) {
-      vocabulary_.user_shaders_render_reflection = row.renders_reflection_specular;
+      vocabulary_.user_shaders_render_reflection = has(row, kReflection);
       continue;
     }
     names_.emplace_back(row.name);
-    if (row.renders_reflection_specular)
-      vocabulary_.renders_reflection_names.emplace_back(row.name);
+    if (has(row, kReflection)) vocabulary_.renders_reflection_names.emplace_back(row.name);
   }
   vocabulary_.names = names_;
+  for (const Capability& c : kCapabilities) vocabulary_.capabilities.emplace_back(c.name);
 }
 
 const CatalogRow* BackendCatalog::find(std::string_view name) const {
@@ -94,12 +110,16 @@ std::unique_ptr<Backend> BackendCatalog::make(const BackendRequest& request) con
   return row ? row->make(request) : nullptr;
 }
 
-std::optional<std::string> BackendCatalog::cannot_render(std::string_view backend,
-                                                         bool reflection_case) const {
+std::optional<std::string> BackendCatalog::cannot_render(
+    std::string_view backend, bool reflection_case,
+    const std::vector<std::string>& required) const {
   const CatalogRow* row = find(backend);
   if (!row) return "unknown backend '" + std::string(backend) + "'";
-  if (reflection_case && !row->renders_reflection_specular)
+  if (reflection_case && !has(*row, kReflection))
     return std::string(backend) + " " + kReflectionNotSupported;
+  for (const std::string& capability : required)
+    if (!has(*row, capability))
+      return std::string(backend) + " lacks " + capability + ", which the case requires";
   return std::nullopt;
 }
 

@@ -33,6 +33,21 @@ struct BackendRequest {
   std::optional<int> egl_device;
 };
 
+// What a case may require of a backend (`expect.require`), each with what it means. A
+// comparison with a backend that lacks a required capability is not supported, with the reason.
+struct Capability {
+  std::string_view name;
+  std::string_view meaning;
+};
+inline constexpr Capability kCapabilities[] = {
+    {"fixed-function", "the GL's own fixed-function pipeline (spec 2.14) renders it"},
+    {"glsl-120", "GLSL 1.20 programs render it, reading the GL state through built-ins"},
+    {"per-fragment-lighting", "lighting is evaluated per fragment (Phong shading)"},
+    {"double-precision", "the lighting and rasterization are computed in double"},
+    {"reflection-specular",
+     "it can light with (r . v)^s instead of GL's (n . h)^s (specular_model: reflection)"},
+};
+
 struct CatalogRow {
   std::string_view name;  // the name users write; for glsl:VERT,FRAG, the prefix "glsl:"
   std::string_view what;  // what renders, in a few words
@@ -44,7 +59,7 @@ struct CatalogRow {
   std::string_view gallium_driver;       // "llvmpipe", "softpipe"; empty for the reference
   bool software_egl;                     // also LIBGL_ALWAYS_SOFTWARE=1 (EGL's default device)
   bool takes_egl_device;                 // `render --egl-device N` applies
-  bool renders_reflection_specular;      // can model Draw::specular_model = reflection
+  std::vector<std::string_view> capabilities;  // of kCapabilities, what a case may require
   std::string_view modelled_by;          // the reference variant it is compared with; empty: none
   bool modelled_with_softpipe_coverage;  // that reference uses softpipe's coverage rules
   DefaultComparison default_comparison;
@@ -74,7 +89,9 @@ class BackendCatalog {
   std::unique_ptr<Backend> make(const BackendRequest& request) const;  // nullptr when unknown
   // Why `backend` cannot render a case, or nullopt when it can; `reflection_case`: some draw
   // asks for SpecularModel::reflection (Expectations::reference_only).
-  std::optional<std::string> cannot_render(std::string_view backend, bool reflection_case) const;
+  // `required`: the case's expect.require.
+  std::optional<std::string> cannot_render(std::string_view backend, bool reflection_case,
+                                           const std::vector<std::string>& required = {}) const;
   // The comparisons {expected, actual} a case gets when it states none, in report order.
   std::vector<std::pair<std::string, std::string>> default_comparisons(bool reflection_case) const;
   ModellingReference modelling_reference(std::string_view backend) const;
@@ -107,8 +124,9 @@ inline std::unique_ptr<Backend> make_backend(const BackendRequest& request) {
 inline std::unique_ptr<Backend> make_backend(const std::string& name) {
   return builtin_backends().make(BackendRequest{name});
 }
-inline std::optional<std::string> cannot_render(std::string_view backend, bool reflection_case) {
-  return builtin_backends().cannot_render(backend, reflection_case);
+inline std::optional<std::string> cannot_render(std::string_view backend, bool reflection_case,
+                                                const std::vector<std::string>& required = {}) {
+  return builtin_backends().cannot_render(backend, reflection_case, required);
 }
 inline std::vector<std::pair<std::string, std::string>> default_comparisons(bool reflection_case) {
   return builtin_backends().default_comparisons(reflection_case);

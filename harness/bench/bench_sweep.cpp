@@ -16,7 +16,8 @@ CoverageProfile coverage_of(const RenderVariant& v) {
 
 TimedRender time_backend(const LoadedCase& loaded, const Scene& scene, const std::string& backend,
                          const BenchOptions& options) {
-  if (std::optional<std::string> why = cannot_render(backend, loaded.expect.reference_only)) {
+  if (std::optional<std::string> why =
+          cannot_render(backend, loaded.expect.reference_only, loaded.expect.require)) {
     TimedRender refused;
     refused.failure = RenderFailure{RenderFailure::Kind::not_supported, *why};
     return refused;

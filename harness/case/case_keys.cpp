@@ -68,6 +68,11 @@ Spec backend(std::string doc) {
   s.backend_name = true;
   return s;
 }
+Spec capability(std::string doc) {
+  Spec s = text(std::move(doc));
+  s.capability_name = true;
+  return s;
+}
 Spec choice(std::string doc, std::vector<std::string> values) {
   Spec s = scalar(Kind::enumeration, std::move(doc));
   s.values = std::move(values);
@@ -306,7 +311,10 @@ Spec expect() {
                            req("reason", text("what differs and which side the spec supports")),
                            req("evidence", text("spec section, Mesa source file or a "
                                                 "measurement"))}))),
-       opt("require", list_of("features a backend must have, e.g. glsl-120", text("")))});
+       opt("require",
+           list_of("capabilities a backend must have to be compared, e.g. glsl-120; a "
+                   "comparison with a backend that lacks one is reported as not supported",
+                   capability("a backend capability")))});
 }
 
 Spec build_case_spec() {

@@ -23,7 +23,9 @@ struct Expectations {
   bool explicit_compare = false;  // false: default comparisons apply
   std::vector<Comparison> compare;
   std::vector<KnownDeviation> known_deviations;
-  std::vector<std::string> require;  // e.g. glsl-120
+  // Capabilities the backend under test must have (catalog.h kCapabilities); a comparison
+  // whose actual backend lacks one is not supported, with the reason.
+  std::vector<std::string> require;
   // Some draw uses `specular_model: reflection`, which GL and Mesa's fixed function never do
   // (they use the half vector, spec 2.14.1): only reference backends, and user shaders
   // (glsl:VERT,FRAG) written for that model, can render the case; compare only those.

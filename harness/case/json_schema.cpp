@@ -41,6 +41,7 @@ Json number_schema(const Spec& spec) {
 Json string_schema(const Spec& spec, const BackendVocabulary& backends) {
   Json j = Json::object();
   j.set("type", Json::string("string"));
+  if (spec.capability_name) j.set("enum", strings(backends.capabilities));
   if (spec.backend_name) {
     Json named = Json::object();
     named.set("enum", strings(backends.names));

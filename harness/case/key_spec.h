@@ -40,6 +40,7 @@ struct Spec {
   std::vector<Field> fields;                // object
   std::vector<std::string> exactly_one_of;  // object: exactly one of these keys must be given
   bool backend_name = false;  // string: must name a backend (backend.h or glsl:VERT,FRAG)
+  bool capability_name = false;  // string: must name a backend capability (expect.require)
 };
 
 struct Field {

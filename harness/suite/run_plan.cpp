@@ -89,7 +89,9 @@ std::vector<PlannedComparison> plan_comparisons(const LoadedCase& loaded,
                         {c.threshold, c.edge},
                         deviation_for(e, c.actual),
                         {}};
-    if (std::optional<std::string> why = cannot_render(c.actual, e.reference_only))
+    // The backend under test must have what the case requires; the expected side is the
+    // model it is held to (a reference has no glsl-120, and needs none).
+    if (std::optional<std::string> why = cannot_render(c.actual, e.reference_only, e.require))
       p.not_supported = *why;
     out.push_back(std::move(p));
   }
