@@ -30,10 +30,11 @@ inline constexpr const char* kReflectionNotSupported =
     "cannot render specular_model: reflection (GL uses the half vector, spec 2.14.1)";
 
 struct BackendVocabulary {
-  std::vector<std::string> names;                     // every fixed name, in catalog order
-  std::vector<std::string> renders_reflection_names;  // those that model SpecularModel::reflection
-  bool user_shaders_render_reflection = false;        // glsl:VERT,FRAG
-  std::vector<std::string> capabilities;  // what `expect.require` may name (catalog.h)
+  std::vector<std::string> names{};  // every fixed name, in catalog order
+  std::vector<std::string>
+      renders_reflection_names{};               // those that model SpecularModel::reflection
+  bool user_shaders_render_reflection = false;  // glsl:VERT,FRAG
+  std::vector<std::string> capabilities{};      // what `expect.require` may name (catalog.h)
 
   bool knows(std::string_view name) const;  // a fixed name or a well-formed glsl:VERT,FRAG
   bool renders_reflection(std::string_view name) const;

@@ -18,7 +18,7 @@ TEST_CASE("glsl:VERT,FRAG names a user's shader pair, one comma between two file
 }
 
 TEST_CASE("a vocabulary knows its names and which render the reflection model") {
-  const glc::BackendVocabulary v{{"reference", "osmesa"}, {"reference"}, true};
+  const glc::BackendVocabulary v{{"reference", "osmesa"}, {"reference"}, true, {}};
   CHECK(v.knows("osmesa"));
   CHECK(v.knows("glsl:a,b"));
   CHECK_FALSE(v.knows("osmesa2"));

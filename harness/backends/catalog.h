@@ -49,22 +49,22 @@ inline constexpr Capability kCapabilities[] = {
 };
 
 struct CatalogRow {
-  std::string_view name;  // the name users write; for glsl:VERT,FRAG, the prefix "glsl:"
-  std::string_view what;  // what renders, in a few words
-  BackendKind kind;
-  bool user_shaders;  // the name carries a shader pair (glsl:VERT,FRAG)
-  // Rendered in a child process (harness/backends/isolated_render.h) with GALLIUM_DRIVER set to
-  // this driver, because a driver can crash and a shader can loop forever.
-  bool isolated;
-  std::string_view gallium_driver;       // "llvmpipe", "softpipe"; empty for the reference
-  bool software_egl;                     // also LIBGL_ALWAYS_SOFTWARE=1 (EGL's default device)
-  bool takes_egl_device;                 // `render --egl-device N` applies
-  std::vector<std::string_view> capabilities;  // of kCapabilities, what a case may require
-  std::string_view modelled_by;          // the reference variant it is compared with; empty: none
-  bool modelled_with_softpipe_coverage;  // that reference uses softpipe's coverage rules
-  DefaultComparison default_comparison;
-  int default_order;  // its place among a case's default comparisons (report order)
-  std::unique_ptr<Backend> (*make)(const BackendRequest&);
+  std::string_view name{};  // the name users write; for glsl:VERT,FRAG, the prefix "glsl:"
+  std::string_view what{};  // what renders, in a few words
+  BackendKind kind = BackendKind::reference;
+  bool user_shaders = false;  // the name carries a shader pair (glsl:VERT,FRAG)
+  // Rendered in a child process (harness/isolation/) with GALLIUM_DRIVER set to this driver,
+  // because a driver can crash and a shader can loop forever.
+  bool isolated = false;
+  std::string_view gallium_driver{};  // "llvmpipe", "softpipe"; empty for the reference
+  bool software_egl = false;          // also LIBGL_ALWAYS_SOFTWARE=1 (EGL's default device)
+  bool takes_egl_device = false;      // `render --egl-device N` applies
+  std::vector<std::string_view> capabilities{};  // of kCapabilities, what a case may require
+  std::string_view modelled_by{};                // the reference variant it is compared with
+  bool modelled_with_softpipe_coverage = false;  // that reference uses softpipe's coverage
+  DefaultComparison default_comparison = DefaultComparison::never;
+  int default_order = 0;  // its place among a case's default comparisons (report order)
+  std::unique_ptr<Backend> (*make)(const BackendRequest&) = nullptr;
 };
 
 // The reference variant that models a backend (itself for a reference that models nothing

@@ -96,9 +96,13 @@ std::unique_ptr<Backend> make_clear_only(const BackendRequest&) {
 
 TEST_CASE("adding a backend is one catalog row plus its implementation") {
   std::vector<CatalogRow> rows = builtin_backends().rows();
-  rows.push_back({"toy-clear", "every pixel the clear colour", BackendKind::reference, false, false,
-                  "", false, false, {"double-precision"}, "reference", false,
-                  DefaultComparison::every_case, 6, make_clear_only});
+  rows.push_back({.name = "toy-clear",
+                  .what = "every pixel the clear colour",
+                  .capabilities = {"double-precision"},
+                  .modelled_by = "reference",
+                  .default_comparison = DefaultComparison::every_case,
+                  .default_order = 6,
+                  .make = make_clear_only});
   const BackendCatalog catalog(rows);
   REQUIRE(catalog.find("toy-clear"));
   CHECK(catalog.names().back() == "toy-clear");

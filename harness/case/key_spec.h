@@ -39,7 +39,7 @@ struct Spec {
   int max_length = 0;                       // vector: most numbers; list: 0 = unbounded
   std::vector<Field> fields;                // object
   std::vector<std::string> exactly_one_of;  // object: exactly one of these keys must be given
-  bool backend_name = false;  // string: must name a backend (backend.h or glsl:VERT,FRAG)
+  bool backend_name = false;     // string: must name a backend (backend.h or glsl:VERT,FRAG)
   bool capability_name = false;  // string: must name a backend capability (expect.require)
 };
 

@@ -73,9 +73,9 @@ void check_string(const YAML::Node& node, const Spec& spec, const Context& c) {
     fail_at(c, node,
             c.label + " must be text, got " + node.Scalar() + " (quote it to make it text)");
   if (spec.backend_name) check_backend(node, c);
-  if (spec.capability_name && std::find(c.backends.capabilities.begin(),
-                                        c.backends.capabilities.end(),
-                                        node.Scalar()) == c.backends.capabilities.end())
+  if (spec.capability_name &&
+      std::find(c.backends.capabilities.begin(), c.backends.capabilities.end(), node.Scalar()) ==
+          c.backends.capabilities.end())
     fail_at(c, node,
             "unknown capability '" + node.Scalar() + "'" +
                 suggestion(node.Scalar(), c.backends.capabilities));
