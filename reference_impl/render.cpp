@@ -6,11 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <tuple>
 #include <vector>
 
 #include "reference_impl/clipping.h"
+#include "reference_impl/edge_mask.h"
 #include "reference_impl/facing.h"
 #include "reference_impl/fragment.h"
 #include "reference_impl/lighting.h"
@@ -72,22 +71,6 @@ struct Framebuffer {
   std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * width + x; }
 };
 
-// An edge of a rasterized triangle on the coverage grid, endpoints in lexicographic order. An
-// edge met twice in one draw with the same facing and the same colours on both sides is
-// interior to a continuously shaded surface: moving it by a pixel changes nothing visible.
-using EdgeKey = std::tuple<double, double, double, double, bool>;
-
-// What the first triangle to meet an edge carried along it, to tell a second one that meets
-// it with other colours (flat shading, or a mesh whose faces do not share vertices, such as a
-// cube's) from a continuation of the same surface.
-template <typename Real>
-struct EdgeUse {
-  int uses = 0;
-  bool discontinuous = false;
-  std::array<Real, kMaxVaryings> first{}, second{};  // varyings at the lower, higher endpoint
-  RVec4<Real> flat_color{Real(0)};
-};
-
 // One polygon after clipping and the viewport, with what every fragment of it shares.
 template <typename Real>
 struct WindowPolygon {
@@ -118,7 +101,7 @@ class DrawRenderer {
         flat_ ? QuadDiagonal::v1_v3 : options_.coverage.smooth_quad_diagonal;
     for (const AssembledTriangle& t : assemble(draw_.primitive, int(eye_.size()), diagonal))
       draw(t);
-    mark_boundary_edges();
+    edges_.mark(options_.coverage, fb_.width, fb_.height, fb_.edge);
   }
 
  private:
@@ -187,26 +170,11 @@ class DrawRenderer {
     for (int i = 0; i < 3; ++i) grid[i] = snap_point(tri[i]->x, tri[i]->y, profile);
     const TriangleCoverage coverage(grid, profile);
     if (coverage.empty()) return;
-    for (int i = 0; i < 3; ++i) count_edge(grid, tri, i, w);
+    const std::array<const std::array<Real, kMaxVaryings>*, 3> varyings = {
+        &tri[0]->varyings, &tri[1]->varyings, &tri[2]->varyings};
+    edges_.add_triangle(grid, varyings, w.front, w.flat_color);
     rasterize_triangle(coverage, fb_.width, fb_.height,
                        [&](int x, int y) { fragment(tri, w, x, y); });
-  }
-
-  void count_edge(const std::array<GridPoint, 3>& grid,
-                  const std::array<const WindowVertex<Real>*, 3>& tri, int i,
-                  const WindowPolygon<Real>& w) {
-    int a = i, b = (i + 1) % 3;
-    if (std::tie(grid[b].x, grid[b].y) < std::tie(grid[a].x, grid[a].y)) std::swap(a, b);
-    EdgeUse<Real>& use = edge_uses_[EdgeKey{grid[a].x, grid[a].y, grid[b].x, grid[b].y, w.front}];
-    if (use.uses++ == 0) {
-      use.first = tri[a]->varyings;
-      use.second = tri[b]->varyings;
-      use.flat_color = w.flat_color;
-      return;
-    }
-    if (flat_ ? use.flat_color != w.flat_color
-              : use.first != tri[a]->varyings || use.second != tri[b]->varyings)
-      use.discontinuous = true;
   }
 
   // Per-fragment operations: interpolation (spec 3.5.1), shading, colour sum (3.9), depth test
@@ -258,46 +226,6 @@ class DrawRenderer {
                 : color_sum(clamped(l.front_primary), clamped(l.front_secondary));
   }
 
-  // The edge mask: pixels whose centre lies within one pixel of an edge across which the
-  // picture may jump (an edge only one drawn triangle of this draw has, on the snapped grid, or
-  // one whose two triangles carry different colours along it). An edge along the framebuffer's
-  // border is left out: no pixel lies beyond it, so coverage cannot differ there.
-  void mark_boundary_edges() {
-    const CoverageProfile& p = options_.coverage;
-    for (const auto& [key, use] : edge_uses_) {
-      if (use.uses == 2 && !use.discontinuous) continue;
-      const auto& [ax, ay, bx, by, front] = key;
-      const double x0 = grid_to_window(ax, p), y0 = grid_to_window(ay, p);
-      const double x1 = grid_to_window(bx, p), y1 = grid_to_window(by, p);
-      if (!on_border(x0, x1, fb_.width) && !on_border(y0, y1, fb_.height))
-        mark_near_segment(x0, y0, x1, y1);
-    }
-  }
-
-  // Both ends within a sub-pixel step (1/256) of the same border line 0 or size.
-  static bool on_border(double a, double b, int size) {
-    constexpr double step = 1.0 / 256;
-    for (const double line : {0.0, static_cast<double>(size)})
-      if (std::abs(a - line) <= step && std::abs(b - line) <= step) return true;
-    return false;
-  }
-
-  void mark_near_segment(double ax, double ay, double bx, double by) {
-    const int x0 = std::max(0, int(std::floor(std::min(ax, bx))) - 1);
-    const int x1 = std::min(fb_.width - 1, int(std::floor(std::max(ax, bx))) + 1);
-    const int y0 = std::max(0, int(std::floor(std::min(ay, by))) - 1);
-    const int y1 = std::min(fb_.height - 1, int(std::floor(std::max(ay, by))) + 1);
-    const double dx = bx - ax, dy = by - ay;
-    const double length2 = dx * dx + dy * dy;
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) {
-        const double px = x + 0.5 - ax, py = y + 0.5 - ay;
-        const double t = length2 > 0 ? std::clamp((px * dx + py * dy) / length2, 0.0, 1.0) : 0.0;
-        const double ex = px - t * dx, ey = py - t * dy;
-        if (ex * ex + ey * ey <= 1.0) fb_.edge[fb_.index(x, y)] = 1;
-      }
-  }
-
   const Draw& draw_;
   const RenderOptions& options_;
   Framebuffer<Real>& fb_;
@@ -309,7 +237,7 @@ class DrawRenderer {
   bool flat_;  // shade_model flat under fixed-function shading (spec 2.14.7)
   std::vector<EyeVertex<Real>> eye_;
   std::vector<LitColors<Real>> lit_;
-  std::map<EdgeKey, EdgeUse<Real>> edge_uses_;
+  DrawEdges<Real> edges_{flat_};
 };
 
 template <typename Real>

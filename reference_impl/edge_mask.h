@@ -1,0 +1,110 @@
+// The edge mask of one draw (docs/architecture.md "reference_impl/"): the pixels whose centre
+// lies within one pixel of an edge across which the picture may jump, so that the comparer can
+// tell a coverage difference (the drivers may place such an edge a sub-pixel step apart; spec
+// 3.5.1 leaves the rule to them) from a shading difference. An edge is marked when only one
+// drawn triangle of the draw has it on the snapped grid (the draw's outline), or when its two
+// triangles carry different colours along it (flat shading, or a mesh whose faces do not
+// share vertices, such as a cube's). An edge along the framebuffer's border is left out: no
+// pixel lies beyond it, so coverage cannot differ there.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <tuple>
+#include <vector>
+
+#include "reference_impl/clipping.h"
+#include "reference_impl/coverage_profile.h"
+#include "reference_impl/geometry.h"
+#include "reference_impl/rasterizer.h"
+
+namespace glc {
+
+template <typename Real>
+class DrawEdges {
+ public:
+  // flat: the draw is flat shaded, so continuity along an edge is the provoking colour's.
+  explicit DrawEdges(bool flat) : flat_(flat) {}
+
+  // The three edges of a rasterized triangle, its vertices on the coverage grid and their
+  // varyings; `flat_color` is the triangle's colour under flat shading.
+  void add_triangle(const std::array<GridPoint, 3>& grid,
+                    const std::array<const std::array<Real, kMaxVaryings>*, 3>& varyings,
+                    bool front, const RVec4<Real>& flat_color) {
+    for (int i = 0; i < 3; ++i) {
+      int a = i, b = (i + 1) % 3;
+      if (std::tie(grid[b].x, grid[b].y) < std::tie(grid[a].x, grid[a].y)) std::swap(a, b);
+      Use& use = uses_[Key{grid[a].x, grid[a].y, grid[b].x, grid[b].y, front}];
+      if (use.count++ == 0) {
+        use.first = *varyings[a];
+        use.second = *varyings[b];
+        use.flat_color = flat_color;
+        continue;
+      }
+      if (flat_ ? use.flat_color != flat_color
+                : use.first != *varyings[a] || use.second != *varyings[b])
+        use.discontinuous = true;
+    }
+  }
+
+  // Sets edge[y * width + x] = 1 near every edge across which the picture may jump.
+  void mark(const CoverageProfile& p, int width, int height, std::vector<std::uint8_t>& edge) {
+    for (const auto& [key, use] : uses_) {
+      if (use.count == 2 && !use.discontinuous) continue;
+      const auto& [ax, ay, bx, by, front] = key;
+      const double x0 = grid_to_window(ax, p), y0 = grid_to_window(ay, p);
+      const double x1 = grid_to_window(bx, p), y1 = grid_to_window(by, p);
+      if (!on_border(x0, x1, width) && !on_border(y0, y1, height))
+        mark_near_segment(x0, y0, x1, y1, width, height, edge);
+    }
+  }
+
+ private:
+  // An edge on the coverage grid, endpoints in lexicographic order, and the facing of the
+  // triangles that share it. Met twice in one draw with the same facing and the same colours
+  // on both sides, it is interior to a continuously shaded surface: moving it by a pixel
+  // changes nothing visible.
+  using Key = std::tuple<double, double, double, double, bool>;
+
+  // What the first triangle to meet an edge carried along it, to tell a second one that meets
+  // it with other colours from a continuation of the same surface.
+  struct Use {
+    int count = 0;
+    bool discontinuous = false;
+    std::array<Real, kMaxVaryings> first{}, second{};  // varyings at the lower, higher endpoint
+    RVec4<Real> flat_color{Real(0)};
+  };
+
+  // Both ends within a sub-pixel step (1/256) of the same border line 0 or size.
+  static bool on_border(double a, double b, int size) {
+    constexpr double step = 1.0 / 256;
+    for (const double line : {0.0, static_cast<double>(size)})
+      if (std::abs(a - line) <= step && std::abs(b - line) <= step) return true;
+    return false;
+  }
+
+  static void mark_near_segment(double ax, double ay, double bx, double by, int width, int height,
+                                std::vector<std::uint8_t>& edge) {
+    const int x0 = std::max(0, int(std::floor(std::min(ax, bx))) - 1);
+    const int x1 = std::min(width - 1, int(std::floor(std::max(ax, bx))) + 1);
+    const int y0 = std::max(0, int(std::floor(std::min(ay, by))) - 1);
+    const int y1 = std::min(height - 1, int(std::floor(std::max(ay, by))) + 1);
+    const double dx = bx - ax, dy = by - ay;
+    const double length2 = dx * dx + dy * dy;
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        const double px = x + 0.5 - ax, py = y + 0.5 - ay;
+        const double t = length2 > 0 ? std::clamp((px * dx + py * dy) / length2, 0.0, 1.0) : 0.0;
+        const double ex = px - t * dx, ey = py - t * dy;
+        if (ex * ex + ey * ey <= 1.0) edge[static_cast<std::size_t>(y) * width + x] = 1;
+      }
+  }
+
+  bool flat_;
+  std::map<Key, Use> uses_;
+};
+
+}  // namespace glc
