@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
+#include <stdexcept>
 
 #include "harness/backends/mesa_backends.h"
 #include "harness/backends/reference_backend.h"
@@ -134,7 +136,15 @@ constexpr std::string_view kReflection = "reflection-specular";
 }  // namespace
 
 BackendCatalog::BackendCatalog(std::vector<CatalogRow> rows) : rows_(std::move(rows)) {
+  std::set<std::pair<DefaultComparison, int>> places;
   for (const CatalogRow& row : rows_) {
+    if (!row.make || row.name.empty())
+      throw std::logic_error("a catalog row needs a name and a factory");
+    if (row.default_comparison != D::never &&
+        !places.emplace(row.default_comparison, row.default_order).second)
+      throw std::logic_error("catalog rows " + std::string(row.name) +
+                             " and another share a default comparison's place " +
+                             std::to_string(row.default_order));
     if (row.user_shaders) {
       vocabulary_.user_shaders_render_reflection = has(row, kReflection);
       continue;

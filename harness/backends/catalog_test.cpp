@@ -1,11 +1,10 @@
 // The backend catalog: the built-in rows decide what the suite did before there was a catalog
-// (names, default comparisons, modelling references, child environments), and a toy backend
-// is one row plus its implementation.
+// (names, default comparisons, modelling references, what each can render), and a toy backend
+// is one row plus its implementation. The child environments a row gives are tested in
+// harness/isolation/isolated_render_test.cpp.
 #include "harness/backends/catalog.h"
 
 #include <catch2/catch.hpp>
-
-#include "harness/isolation/isolated_render.h"
 
 namespace glc {
 namespace {
@@ -122,6 +121,9 @@ TEST_CASE("adding a backend is one catalog row plus its implementation") {
         std::vector<int>{255, 128, 0, 255});
   // The program's own catalog is untouched.
   CHECK_FALSE(find_backend("toy-clear"));
+  // Two rows may not claim the same place among the default comparisons.
+  rows.back().default_order = 1;
+  CHECK_THROWS_AS(BackendCatalog(rows), std::logic_error);
 }
 
 }  // namespace

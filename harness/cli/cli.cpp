@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <string>
 #include <string_view>
 
+#include "harness/backends/catalog.h"
 #include "harness/cli/command_help.h"
 #include "harness/isolation/worker.h"
 
@@ -46,6 +48,31 @@ constexpr Command kCommands[] = {
      &kViewHelp},
 };
 
+// A help text with {backends} replaced by the catalog's names, so it lists what exists,
+// wrapped under the column where the placeholder stands.
+std::string help_text(std::string text) {
+  constexpr std::string_view kBackends = "{backends}";
+  constexpr std::size_t kWidth = 96;
+  const std::size_t at = text.find(kBackends);
+  if (at == std::string::npos) return text;
+  const std::size_t column = at - (text.rfind('\n', at) + 1);
+  std::string list, line;
+  const std::string names = known_backend_list();
+  for (std::size_t start = 0; start < names.size();) {
+    std::size_t end = names.find(", ", start);
+    end = end == std::string::npos ? names.size() : end + 2;
+    const std::string word = names.substr(start, end - start);
+    if (!line.empty() && column + line.size() + word.size() > kWidth) {
+      list += line.substr(0, line.find_last_not_of(' ') + 1) + "\n" + std::string(column, ' ');
+      line.clear();
+    }
+    line += word;
+    start = end;
+  }
+  text.replace(at, kBackends.size(), list + line);
+  return text;
+}
+
 void print_usage(std::FILE* out) {
   std::fprintf(out,
                "glconform: conformance harness for OpenGL 2.1 fixed-function lighting\n\n"
@@ -82,7 +109,7 @@ int cli_main(int argc, char** argv) {
   for (const Command& c : kCommands) {
     if (c.name != first) continue;
     if (wants_help) {
-      std::fputs(*c.help, stdout);
+      std::fputs(help_text(*c.help).c_str(), stdout);
       return 0;
     }
     return c.run(args);

@@ -32,9 +32,8 @@ Renders one case on one backend and writes the image as a PNG (top row first). M
 render in a child process.
 
 options:
-  -b B, --backend B  the backend: reference, reference-phong, reference-float,
-                     reference-phong-float, osmesa, osmesa-softpipe, egl, glsl-gouraud,
-                     glsl-phong or glsl:VERT,FRAG (required)
+  -b B, --backend B  the backend (required), one of:
+                     {backends}
   -o F, --output F   the PNG to write (required)
   --timeout S        seconds before a Mesa render is killed (default: 30)
   --egl-device N     egl only: render on EGL device N (EGL_EXT_platform_device) instead of the
@@ -102,8 +101,8 @@ exit: 0 the class was graded, whatever the students scored; 1 the expected image
 
 const char* const kBenchHelp = R"(usage: glconform bench [CASES...] [options]
 
-Times every case x backend (default: the built-in bench scenes) after one warm-up render, Mesa
-in a timing child per driver, and measures each image's error against the double-precision
+Times every case x backend (default: the built-in bench scenes) after one warm-up render, each
+Mesa backend in a worker process of its own, and measures each image's error against the double-precision
 reference of the same shading. Writes DIR/bench.csv and DIR/bench.svg and prints a table of
 time ratios to the reference timed in the same run.
 
