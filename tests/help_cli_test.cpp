@@ -47,6 +47,13 @@ TEST_CASE("every subcommand answers --help and -h with usage, options and exit c
   }
 }
 
+TEST_CASE("the internal worker command answers --help too, without being listed") {
+  const glc::test::CommandResult r = run_glconform("worker --help");
+  CHECK(r.exit_code == 0);
+  CHECK(r.output.starts_with("usage: glconform worker CASE"));
+  CHECK(listed_commands().count("worker") == 0);
+}
+
 TEST_CASE("--help wins over other arguments, even ones that would be bad input") {
   // Before, `run --help` read --help as an option needing a value and exited 2.
   for (const char* args :

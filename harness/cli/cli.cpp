@@ -101,11 +101,15 @@ int cli_main(int argc, char** argv) {
     return 0;
   }
   Args args(argv + 2, argv + argc);
-  // The child of an isolated render when glconform-worker is not beside this program; not a
-  // command for users (harness/isolation/worker_request.h).
-  if (first == "worker") return worker_main(args);
   const bool wants_help = std::any_of(
       args.begin(), args.end(), [](const std::string& a) { return a == "--help" || a == "-h"; });
+  // The child of an isolated render when glconform-worker is not beside this program; not a
+  // command for users, so not listed (harness/isolation/worker_request.h).
+  if (first == "worker") {
+    if (!wants_help) return worker_main(args);
+    std::fputs(kWorkerHelp, stdout);
+    return 0;
+  }
   for (const Command& c : kCommands) {
     if (c.name != first) continue;
     if (wants_help) {

@@ -133,4 +133,22 @@ options:
 exit: 0 closed; 1 a render failed; 2 bad input; 3 no display could be opened
 )";
 
+const char* const kWorkerHelp = R"(usage: glconform worker CASE --backend B --result DIR [options]
+
+Internal: the child process of an isolated render or timing run, started by glconform itself
+(glconform-worker is the same program without the rest). It renders CASE on B in this
+process and leaves DIR/info.txt, DIR/image.rgba and, with --repeat, DIR/times.txt. See
+docs/architecture.md "Isolation of Mesa renders".
+
+options:
+  --repeat N             one warm-up, then N timed renders (default: 0, render once)
+  --size WxH             override the case's size
+  --address-space-mib N  this process's address-space limit (default: 4096)
+  --egl-device N         egl only: render on EGL device N
+  -h, --help             this text
+
+exit: 0 rendered; 1 the render failed (in info.txt); 2 bad arguments or a bad case; 3 the
+      backend cannot render here
+)";
+
 }  // namespace glc

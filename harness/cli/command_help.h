@@ -10,5 +10,6 @@ extern const char* const kGoldensHelp;
 extern const char* const kGradeHelp;
 extern const char* const kBenchHelp;
 extern const char* const kViewHelp;
+extern const char* const kWorkerHelp;
 
 }  // namespace glc
