@@ -1,3 +1,4 @@
+// The options of glconform run in the spellings people type, parsed without running anything.
 #include <catch2/catch.hpp>
 
 #include "harness/cli/run_options.h"
