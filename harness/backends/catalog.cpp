@@ -168,6 +168,14 @@ std::string BackendCatalog::name_list() const {
   return list + ", glsl:VERT,FRAG";
 }
 
+std::string BackendCatalog::unknown(std::string_view name) const {
+  if (name.starts_with(kUserShaderPrefix))
+    return "'" + std::string(name) +
+           "' is no shader pair: write glsl:VERTEX_FILE,FRAGMENT_FILE with exactly one comma "
+           "(copy shaders whose path holds a comma to one that does not)";
+  return "unknown backend '" + std::string(name) + "' (known: " + name_list() + ")";
+}
+
 std::unique_ptr<Backend> BackendCatalog::make(const BackendRequest& request) const {
   const CatalogRow* row = find(request.name);
   return row ? row->make(request) : nullptr;
@@ -177,7 +185,7 @@ std::optional<std::string> BackendCatalog::cannot_render(
     std::string_view backend, bool reflection_case,
     const std::vector<std::string>& required) const {
   const CatalogRow* row = find(backend);
-  if (!row) return "unknown backend '" + std::string(backend) + "'";
+  if (!row) return unknown(backend);
   if (reflection_case && !has(*row, kReflection))
     return std::string(backend) + " " + kReflectionNotSupported;
   for (const std::string& capability : required)

@@ -85,6 +85,9 @@ class BackendCatalog {
   const CatalogRow* find(std::string_view name) const;
   const std::vector<std::string>& names() const { return names_; }  // fixed names, report order
   std::string name_list() const;  // "reference, ..., glsl:VERT,FRAG", for messages
+  // Why `name` is no backend of this catalog, for every command's message: the names it knows,
+  // or, for a glsl: name that is no shader pair, the one-comma rule.
+  std::string unknown(std::string_view name) const;
   const BackendVocabulary& vocabulary() const { return vocabulary_; }  // for the case loader
   std::unique_ptr<Backend> make(const BackendRequest& request) const;  // nullptr when unknown
   // Why `backend` cannot render a case, or nullopt when it can; `reflection_case`: some draw
@@ -113,6 +116,9 @@ inline const std::vector<std::string>& known_backend_names() {
 }
 inline std::string known_backend_list() {
   return builtin_backends().name_list();
+}
+inline std::string unknown_backend(std::string_view name) {
+  return builtin_backends().unknown(name);
 }
 inline const BackendVocabulary& backend_vocabulary() {
   return builtin_backends().vocabulary();

@@ -67,7 +67,12 @@ TEST_CASE("only the reference and users' shaders render the reflection specular 
   CHECK(cannot_render("osmesa", true) ==
         "osmesa cannot render specular_model: reflection (GL uses the half vector, spec 2.14.1)");
   CHECK_FALSE(cannot_render("osmesa", false));
-  CHECK(cannot_render("nosuch", false) == "unknown backend 'nosuch'");
+  CHECK(cannot_render("nosuch", false) ==
+        "unknown backend 'nosuch' (known: " + known_backend_list() + ")");
+  // A path holding a comma cannot be named in glsl:VERT,FRAG: say so, not "unknown".
+  CHECK(unknown_backend("glsl:Smith, Jo/a.vert,Smith, Jo/a.frag")
+            .starts_with("'glsl:Smith, Jo/a.vert,Smith, Jo/a.frag' is no shader pair: write "
+                         "glsl:VERTEX_FILE,FRAGMENT_FILE with exactly one comma"));
   const BackendVocabulary& v = backend_vocabulary();
   CHECK(v.names == known_backend_names());
   CHECK(v.renders_reflection("reference-float"));

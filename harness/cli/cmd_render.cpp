@@ -47,8 +47,7 @@ int cmd_render(const Args& argv) {
   RenderArgs args;
   if (const std::string problem = parse_render_args(argv, args); !problem.empty())
     return usage(problem);
-  if (!backend_for(args))
-    return usage("unknown backend '" + args.backend + "' (known: " + known_backend_list() + ")");
+  if (!backend_for(args)) return usage(unknown_backend(args.backend));
   LoadedCase loaded;
   if (const auto exit = bad_input_exit(
           "render", "", [&] { loaded = load_case(args.case_path, "cases", backend_vocabulary()); }))

@@ -28,9 +28,7 @@ ViewOptions parse_view_options(const Args& args) {
       throw std::invalid_argument("unknown option '" + a + "'");
   }
   if (o.case_path.empty()) throw std::invalid_argument("CASE is required");
-  if (!make_backend(o.backend))
-    throw std::invalid_argument("unknown backend '" + o.backend +
-                                "' (known: " + known_backend_list() + ")");
+  if (!make_backend(o.backend)) throw std::invalid_argument(unknown_backend(o.backend));
   return o;
 }
 

@@ -80,9 +80,7 @@ std::vector<double> read_times(const std::string& path) {
 // Starts the worker for `request` (its result_dir a fresh TempDir) and waits at most `timeout`.
 WorkerResult run_worker(WorkerRequest request, const IsolationOptions& options, double timeout) {
   if (find_backend(request.backend) == nullptr)
-    return {failure(Kind::other, "unknown backend '" + request.backend +
-                                     "' (known: " + known_backend_list() + ")"),
-            {}};
+    return {failure(Kind::other, unknown_backend(request.backend)), {}};
   const TempDir dir("glconform-render");
   if (dir.path().empty()) return {failure(Kind::other, "cannot make a temporary directory"), {}};
   request.result_dir = dir.path();

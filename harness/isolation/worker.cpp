@@ -51,9 +51,7 @@ int worker_main(const std::vector<std::string>& args) {
     BackendRequest wanted{request.backend};
     wanted.egl_device = request.egl_device;
     backend = make_backend(wanted);
-    if (!backend)
-      throw std::invalid_argument("unknown backend '" + request.backend +
-                                  "' (known: " + known_backend_list() + ")");
+    if (!backend) throw std::invalid_argument(unknown_backend(request.backend));
     loaded = load_case(request.case_path, "cases", backend_vocabulary());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "glconform worker: %s\n", e.what());

@@ -54,7 +54,7 @@ void check_selection(const RunSelection& s) {
                                 std::to_string(s.shard_index) + "/" +
                                 std::to_string(s.shard_count));
   for (const std::string& b : s.backends)
-    if (!find_backend(b)) throw std::invalid_argument("unknown backend '" + b + "'");
+    if (!find_backend(b)) throw std::invalid_argument(unknown_backend(b));
 }
 
 }  // namespace
