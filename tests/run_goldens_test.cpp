@@ -44,5 +44,29 @@ TEST_CASE("goldens: missing then refused in CI then written atomically then exac
   CHECK_THAT(changed.output, Catch::Contains("1 pixels differ; max difference 1 LSB at (16, 16)"));
 }
 
+TEST_CASE("goldens --update reads CI as CI tools do: any value but empty, 0 or false") {
+  const fs::path dir = fresh_dir("goldens_ci");
+  write_text(dir / "cases/demo/flat.yaml",
+             "size: [4, 4]\ndraws:\n  - primitive: triangles\n    vertices:\n"
+             "      - {position: [-1, -1, 0]}\n      - {position: [1, -1, 0]}\n"
+             "      - {position: [0, 1, 0]}\n");
+  const std::string args = "'" + (dir / "cases").string() + "' --cases-root '" +
+                           (dir / "cases").string() + "' --goldens '" + (dir / "goldens").string() +
+                           "'";
+  for (const char* ci : {"CI=1", "CI=yes", "CI=TRUE", "CI=woodpecker"}) {
+    INFO(ci);
+    const CommandResult refused = run_glconform("goldens --update " + args, ci);
+    CHECK(refused.exit_code == 2);
+    CHECK_THAT(refused.output, Catch::Contains("refused because " + std::string(ci)));
+    CHECK_FALSE(fs::exists(dir / "goldens"));
+  }
+  for (const char* not_ci : {"CI=0", "CI=false", "CI=False", "CI="}) {
+    INFO(not_ci);
+    fs::remove_all(dir / "goldens");
+    CHECK(run_glconform("goldens --update " + args, not_ci).exit_code == 0);
+    CHECK(fs::exists(dir / "goldens/demo/flat.png"));
+  }
+}
+
 }  // namespace
 }  // namespace glc::test

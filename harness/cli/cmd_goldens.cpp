@@ -2,10 +2,13 @@
 // Check exits 0 when every golden matches exactly, 1 otherwise; update rewrites what changed
 // (each file atomically, after every case has rendered) and is refused under CI=true, where a
 // golden must only ever be compared. Bad input (a case that does not load, a bad option): 2.
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
+#include <string>
 #include <string_view>
 
 #include "harness/backends/catalog.h"
@@ -14,6 +17,7 @@
 #include "harness/image/png_io.h"
 #include "harness/suite/goldens.h"
 #include "harness/suite/run_plan.h"
+#include "harness/text/escape.h"
 
 namespace glc {
 namespace {
@@ -51,9 +55,16 @@ GoldenOptions parse(const Args& args) {
   return o;
 }
 
-bool running_in_ci() {
+// CI as the common CI tools read it: set to anything but empty, "0" or "false" (CI=1 too).
+std::optional<std::string> ci_value() {
   const char* ci = std::getenv("CI");
-  return ci != nullptr && std::string_view(ci) == "true";
+  if (ci == nullptr) return std::nullopt;
+  std::string value = ci;
+  std::string lower;
+  for (const char c : value)
+    lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (lower.empty() || lower == "0" || lower == "false") return std::nullopt;
+  return value;
 }
 
 std::vector<GoldenCheck> check_all(const GoldenOptions& o) {
@@ -113,10 +124,11 @@ int cmd_goldens(const Args& args) {
   GoldenOptions o;
   std::vector<GoldenCheck> checks;
   if (const auto exit = bad_input_exit("goldens", kUsage, [&] { o = parse(args); })) return *exit;
-  if (o.update && running_in_ci()) {
+  if (const std::optional<std::string> ci = ci_value(); o.update && ci) {
     std::fprintf(stderr,
-                 "glconform goldens --update: refused because CI=true; goldens are rewritten "
-                 "after review on a developer's machine, and only compared in CI\n");
+                 "glconform goldens --update: refused because CI=%s; goldens are rewritten "
+                 "after review on a developer's machine, and only compared in CI\n",
+                 printable(*ci).c_str());
     return kBadInputExit;
   }
   if (const auto exit = bad_input_exit("goldens", kUsage, [&] { checks = check_all(o); }))
