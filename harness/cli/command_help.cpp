@@ -35,7 +35,7 @@ options:
   -b B, --backend B  the backend (required), one of:
                      {backends}
   -o F, --output F   the PNG to write (required)
-  --timeout S        seconds before a Mesa render is killed (default: 30)
+  --timeout S        seconds before a Mesa render is killed, in (0, 3600] (default: 30)
   --egl-device N     egl only: render on EGL device N (EGL_EXT_platform_device) instead of the
                      surfaceless platform
   -h, --help         this text
@@ -90,7 +90,7 @@ options:
   --rubric FILE      the rubric (required)
   --out DIR          where the reports go (required)
   -j N, --jobs N     students graded at once (default: 1)
-  --timeout S        seconds before one render is killed (default: the rubric's)
+  --timeout S        seconds before one render is killed, in (0, 3600] (default: the rubric's)
   --cases-root DIR   folder the rubric's case paths are relative to (default: cases)
   -h, --help         this text
 

@@ -1,28 +1,11 @@
 #include "harness/cli/grade_options.h"
 
-#include <cmath>
 #include <stdexcept>
 
 #include "harness/cli/option_tokens.h"
 
 namespace glc {
 namespace {
-
-double parse_number(const std::string& option, const std::string& text, bool whole) {
-  std::size_t used = 0;
-  double value = 0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  const bool ok = used == text.size() && std::isfinite(value) && value > 0 &&
-                  (!whole || (value >= 1 && value == std::floor(value)));
-  if (!ok)
-    throw std::invalid_argument(option + (whole ? " must be a whole number >= 1" : " must be > 0") +
-                                ", got '" + text + "'");
-  return value;
-}
 
 std::string command_line(const Args& args) {
   std::string text = "glconform grade";
@@ -45,9 +28,9 @@ GradeOptions parse_grade_options(const Args& args) {
     else if (a == "--out")
       o.out_dir = v;
     else if (a == "-j" || a == "--jobs")
-      o.jobs = static_cast<int>(parse_number(a, v, true));
+      o.jobs = parse_positive_int(a, v);
     else if (a == "--timeout")
-      o.timeout_seconds = parse_number(a, v, false);
+      o.timeout_seconds = parse_timeout(a, v);
     else if (a == "--cases-root")
       o.cases_root = v;
     else

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "harness/text/numbers.h"
+
 namespace glc {
 
 std::vector<OptionToken> tokenize_options(const Args& args,
@@ -44,6 +46,14 @@ std::vector<std::string> split_commas(const std::string& text) {
     start = comma + 1;
   }
   return out;
+}
+
+double parse_timeout(const std::string& option, const std::string& text) {
+  const std::optional<double> seconds = finite_number(text);
+  if (!seconds || *seconds <= 0 || *seconds > kMaxTimeoutSeconds)
+    throw std::invalid_argument(option + " must be a number of seconds in (0, " +
+                                format_number(kMaxTimeoutSeconds) + "], got '" + text + "'");
+  return *seconds;
 }
 
 int parse_positive_int(const std::string& option, const std::string& text) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "harness/cli/cli.h"
+#include "harness/isolation/isolated_render.h"
 
 namespace glc {
 
@@ -27,5 +28,9 @@ std::vector<std::string> split_commas(const std::string& text);
 
 // A whole number >= 1, else std::invalid_argument naming the option and the text.
 int parse_positive_int(const std::string& option, const std::string& text);
+
+// Seconds in (0, kMaxTimeoutSeconds], else std::invalid_argument naming the option: NaN, an
+// infinity or 1e308 would turn the time limit off.
+double parse_timeout(const std::string& option, const std::string& text);
 
 }  // namespace glc

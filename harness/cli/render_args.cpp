@@ -1,6 +1,7 @@
 #include "harness/cli/render_args.h"
 
 #include "harness/backends/catalog.h"
+#include "harness/cli/option_tokens.h"
 #include "harness/text/numbers.h"
 
 namespace glc {
@@ -15,10 +16,11 @@ std::string parse_render_args(const Args& args, RenderArgs& out) {
     } else if ((a == "-o" || a == "--output") && has_value) {
       out.output = value();
     } else if (a == "--timeout" && has_value) {
-      const std::optional<double> seconds = finite_number(value());
-      if (!seconds || *seconds <= 0)
-        return "--timeout expects a positive number of seconds, got '" + args[i] + "'";
-      out.isolation.timeout_seconds = *seconds;
+      try {
+        out.isolation.timeout_seconds = parse_timeout(a, value());
+      } catch (const std::invalid_argument& e) {
+        return e.what();
+      }
     } else if (a == "--egl-device" && has_value) {
       const std::optional<long> device = whole_number(value());
       if (!device || *device < 0)

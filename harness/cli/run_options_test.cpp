@@ -1,6 +1,7 @@
 // The options of glconform run in the spellings people type, parsed without running anything.
 #include <catch2/catch.hpp>
 
+#include "harness/cli/option_tokens.h"
 #include "harness/cli/run_options.h"
 
 namespace glc {
@@ -33,6 +34,23 @@ TEST_CASE("run options: malformed values name the option") {
   CHECK_THROWS_WITH(parse_run_options({"--shard", "2"}), Catch::Contains("--shard must be I/N"));
   CHECK_THROWS_WITH(parse_run_options({"--out"}), Catch::Contains("--out needs a value"));
   CHECK_THROWS_WITH(parse_run_options({"--color", "x"}), Catch::Contains("unknown option"));
+}
+
+}  // namespace
+}  // namespace glc
+
+namespace glc {
+namespace {
+
+TEST_CASE("a timeout is seconds in (0, 3600]: nothing that would turn the limit off") {
+  CHECK(parse_timeout("--timeout", "2.5") == 2.5);
+  CHECK(parse_timeout("--timeout", "3600") == 3600);
+  for (const char* bad : {"nan", "inf", "-inf", "1e308", "3600.5", "0", "-1", "", "5s"}) {
+    INFO(bad);
+    CHECK_THROWS_WITH(
+        parse_timeout("--timeout", bad),
+        "--timeout must be a number of seconds in (0, 3600], got '" + std::string(bad) + "'");
+  }
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "harness/case/reading.h"
 #include "harness/case/validate.h"
 #include "harness/case/yaml_reader.h"
+#include "harness/isolation/isolated_render.h"
 
 namespace glc {
 namespace {
@@ -64,7 +65,7 @@ const Spec& rubric_spec() {
     items.kind = Kind::list;
     items.element = {item};
     items.min_length = 1;
-    Range timeout = between(0, 3600);
+    Range timeout = between(0, kMaxTimeoutSeconds);
     timeout.exclusive_min = true;
     // The top level's required keys are checked by require_keys, in a rubric's words.
     return object({field("title", Kind::string, "the assignment"),

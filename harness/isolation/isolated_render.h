@@ -19,6 +19,9 @@
 
 namespace glc {
 
+// The most seconds one render may be given (`--timeout`, a rubric's `timeout`).
+inline constexpr double kMaxTimeoutSeconds = 3600;
+
 struct IsolationOptions {
   double timeout_seconds = 30;    // then the child is killed (SIGKILL): Kind::timeout
   long address_space_mib = 4096;  // the child's RLIMIT_AS
