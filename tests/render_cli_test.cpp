@@ -69,9 +69,13 @@ TEST_CASE("render exits 2 for a bad case or bad options and writes nothing") {
   r = s.render(good + " --backend nosuch -o " + out);
   CHECK(r.exit_code == 2);
   CHECK(r.err.find("unknown backend 'nosuch'") != std::string::npos);
-  r = s.render(good + " --backend osmesa -o " + out + " --timeout -1");
-  CHECK(r.exit_code == 2);
-  CHECK(r.err.find("--timeout expects a positive number of seconds") != std::string::npos);
+  for (const char* timeout : {"-1", "nan", "inf", "1e308"}) {
+    INFO("--timeout " << timeout);
+    r = s.render(good + " --backend osmesa -o " + out + " --timeout " + timeout);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find("--timeout must be a number of seconds in (0, 3600], got '" +
+                     std::string(timeout) + "'") != std::string::npos);
+  }
   r = s.render(good + " --backend osmesa");
   CHECK(r.exit_code == 2);
   CHECK_FALSE(fs::exists(out));
