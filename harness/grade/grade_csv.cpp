@@ -1,10 +1,18 @@
 #include "harness/grade/grade_csv.h"
 
+#include <string_view>
+
 #include "harness/grade/grade_text.h"
 
 namespace glc {
 
-std::string csv_field(const std::string& text) {
+std::string csv_field(const std::string& raw) {
+  // A spreadsheet runs a cell that starts with = + - @ (or a tab or CR before one) as a
+  // formula: a student id "=HYPERLINK(...)" would. A leading ' makes it text, as spreadsheet-safe
+  // CSV writers do; no number this file writes starts with one of these.
+  const bool formula =
+      !raw.empty() && std::string_view("=+-@\t\r").find(raw.front()) != std::string_view::npos;
+  const std::string text = formula ? "'" + raw : raw;
   if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
   std::string out = "\"";
   for (const char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);

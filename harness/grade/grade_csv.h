@@ -14,7 +14,8 @@ namespace glc {
 
 std::string class_csv(const Rubric& rubric, const std::vector<StudentGrade>& grades);
 
-// A field quoted when it holds a comma, a quote or a line break, quotes doubled (RFC 4180).
+// A field quoted when it holds a comma, a quote or a line break, quotes doubled (RFC 4180),
+// and a leading = + - @ tab or CR made text with a ' so no spreadsheet runs it as a formula.
 std::string csv_field(const std::string& text);
 
 }  // namespace glc
