@@ -39,7 +39,7 @@ std::vector<fs::path> files_under(const fs::path& dir, const std::string& extens
 
 // Errors the loader finds that JSON Schema cannot express: YAML itself (syntax, duplicate keys,
 // a second document), NaN and infinities (numbers to a schema validator), relations between
-// values, and what a backend can render.
+// values, what a backend can render, and the file's encoding (a Latin-1 byte).
 const std::set<std::string> kUnparseable = {"yaml_unclosed_flow_list", "yaml_tab_indentation",
                                             "yaml_bad_indentation", "second_document",
                                             "binary_garbage"};
@@ -47,7 +47,8 @@ const std::set<std::string> kBeyondSchema = {
     "duplicate_top_key",     "duplicate_material_key", "light_listed_twice",
     "look_at_eye_is_center", "look_at_up_parallel",    "ortho_left_equals_right",
     "rotate_zero_axis",      "primitive_with_mesh",    "reflection_compared_with_osmesa",
-    "nan_diffuse",           "infinite_position",      "duplicate_key_in_flow_mapping"};
+    "nan_diffuse",           "infinite_position",      "duplicate_key_in_flow_mapping",
+    "latin1_description"};
 
 }  // namespace
 

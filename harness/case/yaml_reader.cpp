@@ -1,6 +1,8 @@
 #include "harness/case/yaml_reader.h"
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -11,6 +13,7 @@
 #include <yaml-cpp/eventhandler.h>
 
 #include "harness/case/load_case.h"
+#include "harness/text/utf8.h"
 
 namespace glc {
 namespace {
@@ -118,6 +121,18 @@ std::optional<YAML::Mark> indentation_tab(const std::string& text, int last_line
 }  // namespace
 
 YAML::Node parse_case_yaml(const std::string& text, const std::string& path) {
+  // YAML 1.2 streams are Unicode; a Latin-1 byte would reach every report, and JSON readers
+  // refuse such a results.json. The position is counted in bytes, as yaml-cpp's marks are.
+  if (const std::optional<std::size_t> at = first_invalid_utf8(text)) {
+    const std::size_t line_start =
+        text.rfind('\n', *at) == std::string::npos ? 0 : text.rfind('\n', *at) + 1;
+    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + *at, '\n'));
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "\\x%02X", static_cast<unsigned char>(text[*at]));
+    throw CaseError(path, line, static_cast<int>(*at - line_start) + 1,
+                    std::string("the byte ") + byte +
+                        " is not UTF-8; a case file is UTF-8 text (re-save it as UTF-8)");
+  }
   try {
     check_events(text, path);
     return YAML::Load(text);

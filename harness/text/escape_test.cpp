@@ -1,4 +1,5 @@
 #include "harness/text/escape.h"
+#include "harness/text/utf8.h"
 
 #include <catch2/catch.hpp>
 
@@ -27,4 +28,10 @@ TEST_CASE("printable escapes control characters") {
   CHECK(printable(std::string("nul\0end", 7)) == "nul\\x00end");
   CHECK(printable("\x7F") == "\\x7F");
   CHECK(printable("\xC2\x85") == "\\xC2\\x85");  // U+0085, a C1 control
+}
+
+TEST_CASE("the first byte that is not UTF-8 is found, or none") {
+  CHECK_FALSE(glc::first_invalid_utf8("caf\xC3\xA9 \xE2\x86\x92"));
+  CHECK(glc::first_invalid_utf8("caf\xE9") == 3);  // Latin-1
+  CHECK(glc::first_invalid_utf8("ok\xC0\xAF") == 2);
 }

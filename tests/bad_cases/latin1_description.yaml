@@ -1,0 +1,2 @@
+description: "café au lait"
+draws: [{mesh: {sphere: {}}}]
