@@ -1,6 +1,7 @@
 // `glconform render` exit codes (docs/architecture.md "Command line"): 0 and the PNG written; 2 bad
 // input with the loader's FILE:LINE:COL message and nothing written; 3 not supported with the
 // reason; 1 any other failure with its message.
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -103,3 +104,25 @@ TEST_CASE("render exits 3 when the backend cannot express the case and 1 on a co
 }
 
 }  // namespace
+
+TEST_CASE("render refuses a FIFO, a device, a folder and an oversized file as the case") {
+  // Each once hung, ran out of memory or said "got nothing" (issue 14, defect 4).
+  const Scratch s;
+  const std::string out = s.path("out.png");
+  const std::string fifo = s.path("pipe.yaml");
+  REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+  const std::string big = s.write("big.yaml", "# " + std::string(5 << 20, 'x') + "\n");
+  const std::pair<std::string, std::string> expected[] = {
+      {fifo, fifo + ":1:1: not a regular file (a device or FIFO); a case is a YAML file"},
+      {"/dev/zero", "/dev/zero:1:1: not a regular file (a device or FIFO); a case is a YAML file"},
+      {s.dir.string(),
+       s.dir.string() + ":1:1: not a regular file (a directory); a case is a YAML file"},
+      {big, big + ":1:1: the file is 5242883 bytes; a case may have at most 4194304 (4 MiB)"}};
+  for (const auto& [file, message] : expected) {
+    INFO(file);
+    const Run r = s.render(file + " --backend reference -o " + out);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err == message + "\n");
+    CHECK_FALSE(fs::exists(out));
+  }
+}

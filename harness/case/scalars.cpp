@@ -1,22 +1,68 @@
 #include "harness/case/scalars.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
-#include <regex>
+#include <optional>
+#include <string_view>
 
 namespace glc {
 namespace {
 
 // The YAML 1.2 core schema's tag resolution (YAML 1.2.2, section 10.3.2).
-const std::regex kNull("~|null|Null|NULL|");
-const std::regex kTrue("true|True|TRUE");
-const std::regex kFalse("false|False|FALSE");
-const std::regex kDecimalInt("[-+]?[0-9]+");
-const std::regex kOctalInt("0o[0-7]+");
-const std::regex kHexInt("0x[0-9a-fA-F]+");
-const std::regex kFloat(R"([-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?)");
-const std::regex kInfinity(R"([-+]?\.(inf|Inf|INF))");
-const std::regex kNan(R"(\.(nan|NaN|NAN))");
+bool is_one_of(std::string_view text, std::initializer_list<std::string_view> words) {
+  return std::find(words.begin(), words.end(), text) != words.end();
+}
+
+bool is_digit(char c, int base) {
+  if (base == 16) return std::isxdigit(static_cast<unsigned char>(c)) != 0;
+  return c >= '0' && c < '0' + base;
+}
+
+// Skips digits of `base` from `i`; returns how many there were.
+std::size_t skip_digits(std::string_view text, std::size_t& i, int base = 10) {
+  const std::size_t start = i;
+  while (i < text.size() && is_digit(text[i], base)) ++i;
+  return i - start;
+}
+
+// The YAML 1.2 core schema's int and float forms, by hand rather than by regular expression:
+// std::regex recurses once per character and overflows the stack on a long scalar.
+//   [-+]?[0-9]+   and   [-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?
+bool is_decimal_number(std::string_view text) {
+  std::size_t i = 0;
+  if (i < text.size() && (text[i] == '-' || text[i] == '+')) ++i;
+  const std::size_t whole = skip_digits(text, i);
+  std::size_t fraction = 0;
+  if (i < text.size() && text[i] == '.') {
+    ++i;
+    fraction = skip_digits(text, i);
+  }
+  if (whole == 0 && fraction == 0) return false;
+  if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+    ++i;
+    if (i < text.size() && (text[i] == '-' || text[i] == '+')) ++i;
+    if (skip_digits(text, i) == 0) return false;
+  }
+  return i == text.size();
+}
+
+// 0o[0-7]+ and 0x[0-9a-fA-F]+, as a double (a value past 2^53 rounds, past 2^1024 is infinite;
+// nothing throws).
+std::optional<double> prefixed_integer(std::string_view text, std::string_view prefix, int base) {
+  if (!text.starts_with(prefix) || text.size() == prefix.size()) return std::nullopt;
+  double value = 0;
+  for (const char c : text.substr(prefix.size())) {
+    if (!is_digit(c, base)) return std::nullopt;
+    const int digit = std::isdigit(static_cast<unsigned char>(c))
+                          ? c - '0'
+                          : std::tolower(static_cast<unsigned char>(c)) - 'a' + 10;
+    value = value * base + digit;
+  }
+  return value;
+}
 
 ScalarValue number_value(double v) {
   ScalarValue s;
@@ -28,21 +74,21 @@ ScalarValue number_value(double v) {
 
 ScalarValue plain_scalar(const std::string& text) {
   ScalarValue s;
-  if (std::regex_match(text, kNull)) s.type = ScalarType::null;
-  if (std::regex_match(text, kTrue) || std::regex_match(text, kFalse)) {
+  if (is_one_of(text, {"~", "null", "Null", "NULL", ""})) s.type = ScalarType::null;
+  if (is_one_of(text, {"true", "True", "TRUE", "false", "False", "FALSE"})) {
     s.type = ScalarType::boolean;
-    s.boolean = std::regex_match(text, kTrue);
+    s.boolean = text[0] == 't' || text[0] == 'T';
   }
-  if (std::regex_match(text, kDecimalInt) || std::regex_match(text, kFloat))
-    return number_value(std::strtod(text.c_str(), nullptr));
-  if (std::regex_match(text, kOctalInt))
-    return number_value(static_cast<double>(std::stoll(text.substr(2), nullptr, 8)));
-  if (std::regex_match(text, kHexInt))
-    return number_value(static_cast<double>(std::stoll(text.substr(2), nullptr, 16)));
-  if (std::regex_match(text, kInfinity))
-    return number_value(text[0] == '-' ? -std::numeric_limits<double>::infinity()
-                                       : std::numeric_limits<double>::infinity());
-  if (std::regex_match(text, kNan)) return number_value(std::numeric_limits<double>::quiet_NaN());
+  if (is_decimal_number(text)) return number_value(std::strtod(text.c_str(), nullptr));
+  if (const std::optional<double> octal = prefixed_integer(text, "0o", 8))
+    return number_value(*octal);
+  if (const std::optional<double> hex = prefixed_integer(text, "0x", 16)) return number_value(*hex);
+  if (is_one_of(text, {".inf", ".Inf", ".INF", "+.inf", "+.Inf", "+.INF"}))
+    return number_value(std::numeric_limits<double>::infinity());
+  if (is_one_of(text, {"-.inf", "-.Inf", "-.INF"}))
+    return number_value(-std::numeric_limits<double>::infinity());
+  if (is_one_of(text, {".nan", ".NaN", ".NAN"}))
+    return number_value(std::numeric_limits<double>::quiet_NaN());
   return s;
 }
 
@@ -63,7 +109,12 @@ std::string describe_node(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) return "nothing";
   if (node.IsSequence()) return "a list";
   if (node.IsMap()) return "a mapping";
-  return "'" + node.Scalar() + "'";
+  // A message quotes a long value by its start and its length, not all 50,000 characters.
+  constexpr std::size_t kLongest = 60;
+  const std::string& text = node.Scalar();
+  if (text.size() > kLongest)
+    return "'" + text.substr(0, 40) + "...' (" + std::to_string(text.size()) + " characters)";
+  return "'" + text + "'";
 }
 
 }  // namespace glc

@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -142,6 +143,22 @@ YAML::Node parse_case_yaml(const std::string& text, const std::string& path) {
 }
 
 YAML::Node read_case_yaml(const std::string& path) {
+  // Only a regular file of bounded size: a FIFO would block forever and /dev/zero never ends.
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw CaseError(
+        path, 1, 1,
+        std::string("not a regular file (") +
+            (std::filesystem::is_directory(status) ? "a directory" : "a device or FIFO") +
+            "); a case is a YAML file");
+  if (!ec && std::filesystem::exists(status)) {
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (!ec && size > kMaxCaseFileBytes)
+      throw CaseError(path, 1, 1,
+                      "the file is " + std::to_string(size) + " bytes; a case may have at most " +
+                          std::to_string(kMaxCaseFileBytes) + " (4 MiB)");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in)
     throw CaseError(path, 1, 1, std::string("cannot read the case: ") + std::strerror(errno));
