@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <unordered_set>
 
 #include "harness/case/build_draws.h"
 #include "harness/case/build_expectations.h"
@@ -30,11 +31,16 @@ std::string case_name(const std::string& path, const std::string& cases_root) {
 }
 
 std::vector<std::string> case_tags(const std::string& name, const YAML::Node& tags) {
+  // In order of first appearance, each once; the set keeps that linear in the tag count (a
+  // search of the list made 200,000 tags take 38 s).
   std::vector<std::string> out;
+  std::unordered_set<std::string> seen;
+  const auto add = [&](const std::string& tag) {
+    if (seen.insert(tag).second) out.push_back(tag);
+  };
   const fs::path folder = fs::path(name).parent_path();
-  if (!folder.empty()) out.push_back(folder.generic_string());
-  for (const YAML::Node& t : tags)
-    if (std::find(out.begin(), out.end(), t.Scalar()) == out.end()) out.push_back(t.Scalar());
+  if (!folder.empty()) add(folder.generic_string());
+  for (const YAML::Node& t : tags) add(t.Scalar());
   return out;
 }
 

@@ -243,11 +243,11 @@ TEST_CASE("the name is the path under the cases root; tags start with the folder
       std::filesystem::temp_directory_path() / ("glc_case_root." + std::to_string(getpid()));
   std::filesystem::create_directories(root / "spot");
   const std::filesystem::path path = root / "spot" / "edge.yaml";
-  std::ofstream(path) << "tags: [cone, spot]\n" << kTriangle;
+  std::ofstream(path) << "tags: [cone, spot, cone, edge, spot]\n" << kTriangle;
   const glc::LoadedCase c = glc::load_case(path.string(), root.string(), glc::backend_vocabulary());
   CHECK(c.name == "spot/edge");
   CHECK(c.scene.name == "spot/edge");
-  CHECK(c.tags == std::vector<std::string>{"spot", "cone"});
+  CHECK(c.tags == std::vector<std::string>{"spot", "cone", "edge"});  // each once, in order
   CHECK(glc::load_case(path.string(), "/nonexistent", glc::backend_vocabulary()).name == "edge");
 }
 
