@@ -68,7 +68,7 @@ TEST_CASE("glconform render rejects every bad case: expected first line, exit 2,
   fs::remove_all(scratch);
   fs::create_directories(scratch);
   const std::vector<std::string> names = corpus_names();
-  REQUIRE(names.size() >= 50);
+  REQUIRE(names.size() >= 200);  // every reliability defect has its inputs here
   // A few processes at a time: each run is mostly program start-up.
   constexpr std::size_t kParallel = 4;
   for (std::size_t start = 0; start < names.size(); start += kParallel) {

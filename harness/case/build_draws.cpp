@@ -1,11 +1,14 @@
 #include "harness/case/build_draws.h"
 
+#include <functional>
+
 #include "harness/case/build_state.h"
 #include "harness/case/enum_names.h"
 #include "harness/case/meshes.h"
 #include "harness/case/reading.h"
 #include "harness/case/transforms.h"
 #include "harness/case/validate.h"
+#include "harness/case/work_limits.h"
 
 namespace glc {
 namespace {
@@ -19,19 +22,39 @@ int count_of(const YAML::Node& params, const char* key, int fallback) {
   return value_or(params, key, fallback, number_of);
 }
 
-std::vector<MeshPart> mesh_parts(const YAML::Node& mesh) {
-  if (const YAML::Node s = mesh["sphere"])
-    return sphere_mesh(value_or(s, "radius", 1.0, number_of), count_of(s, "slices", 32),
-                       count_of(s, "stacks", 16), mesh_primitive(s, Primitive::triangle_strip));
-  if (const YAML::Node c = mesh["cube"])
-    return cube_mesh(value_or(c, "size", 2.0, number_of), mesh_primitive(c, Primitive::quads));
-  if (const YAML::Node t = mesh["torus"])
-    return torus_mesh(value_or(t, "major_radius", 1.0, number_of),
-                      value_or(t, "minor_radius", 0.3, number_of), count_of(t, "sides", 16),
-                      count_of(t, "rings", 32), mesh_primitive(t, Primitive::quad_strip));
+// A mesh's parameters read once: its size, to check against the work limits before it is
+// built, and how to build it.
+struct MeshCall {
+  MeshSize size;
+  std::function<std::vector<MeshPart>()> build;
+};
+
+MeshCall mesh_call(const YAML::Node& mesh) {
+  if (const YAML::Node s = mesh["sphere"]) {
+    const double radius = value_or(s, "radius", 1.0, number_of);
+    const int slices = count_of(s, "slices", 32), stacks = count_of(s, "stacks", 16);
+    const Primitive p = mesh_primitive(s, Primitive::triangle_strip);
+    return {sphere_mesh_size(slices, stacks, p),
+            [=] { return sphere_mesh(radius, slices, stacks, p); }};
+  }
+  if (const YAML::Node c = mesh["cube"]) {
+    const double size = value_or(c, "size", 2.0, number_of);
+    const Primitive p = mesh_primitive(c, Primitive::quads);
+    return {cube_mesh_size(p), [=] { return cube_mesh(size, p); }};
+  }
+  if (const YAML::Node t = mesh["torus"]) {
+    const double major = value_or(t, "major_radius", 1.0, number_of);
+    const double minor = value_or(t, "minor_radius", 0.3, number_of);
+    const int sides = count_of(t, "sides", 16), rings = count_of(t, "rings", 32);
+    const Primitive p = mesh_primitive(t, Primitive::quad_strip);
+    return {torus_mesh_size(sides, rings, p),
+            [=] { return torus_mesh(major, minor, sides, rings, p); }};
+  }
   const YAML::Node g = mesh["grid"];
-  return grid_mesh(count_of(g, "n", 16), value_or(g, "size", 2.0, number_of),
-                   mesh_primitive(g, Primitive::triangles));
+  const int n = count_of(g, "n", 16);
+  const double size = value_or(g, "size", 2.0, number_of);
+  const Primitive p = mesh_primitive(g, Primitive::triangles);
+  return {grid_mesh_size(n, p), [=] { return grid_mesh(n, size, p); }};
 }
 
 // GL draws nothing from too few vertices and ignores leftovers (spec 2.6.1); a case that has
@@ -105,6 +128,7 @@ void append_draws(const YAML::Node& node, const DrawContext& c, std::vector<Draw
   if (const YAML::Node vertices = node["vertices"]) {
     base.primitive = value_or(node, "primitive", Primitive::triangles,
                               [](const YAML::Node& p) { return primitive_names().at(p.Scalar()); });
+    c.work.add(vertices.size(), triangle_count(base.primitive, vertices.size()), node);
     warn_unused_vertices(vertices, base.primitive, c);
     base.vertices = vertex_list(vertices, color);
     out.push_back(std::move(base));
@@ -114,7 +138,9 @@ void append_draws(const YAML::Node& node, const DrawContext& c, std::vector<Draw
     fail_at(c.file, node["primitive"],
             "primitive applies to a vertex list; a mesh takes it inside, e.g. "
             "mesh: {sphere: {primitive: triangles}}");
-  for (MeshPart& part : mesh_parts(node["mesh"])) {
+  const MeshCall mesh = mesh_call(node["mesh"]);
+  c.work.add(mesh.size.vertices, mesh.size.triangles, node);
+  for (MeshPart& part : mesh.build()) {
     Draw d = base;
     d.primitive = part.primitive;
     for (Vertex& v : part.vertices) v.color = color;

@@ -8,6 +8,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "harness/case/load_case.h"
+#include "harness/case/work_limits.h"
 #include "scene/scene.h"
 
 namespace glc {
@@ -19,6 +20,7 @@ struct DrawContext {
   FixedFunctionState state;  // the case-level state the draw may override
   SpecularModel specular_model = SpecularModel::half_vector;  // likewise
   std::vector<CaseWarning>& warnings;
+  WorkTally& work;  // every draw is counted before it is built
 };
 
 void append_draws(const YAML::Node& draw, const DrawContext& context, std::vector<Draw>& out);

@@ -31,5 +31,5 @@ TEST_CASE("every bad case is rejected with its expected FILE:LINE:COL: message")
     }
     ++checked;
   }
-  CHECK(checked >= 50);
+  CHECK(checked >= 200);
 }

@@ -11,6 +11,7 @@
 #include "harness/case/reading.h"
 #include "harness/case/transforms.h"
 #include "harness/case/validate.h"
+#include "harness/case/work_limits.h"
 #include "harness/case/yaml_reader.h"
 
 namespace glc {
@@ -81,14 +82,20 @@ Scene build_scene(const YAML::Node& root, const std::string& file,
   Scene scene;
   read_framebuffer(root, scene);
   const double aspect = static_cast<double>(scene.width) / scene.height;
-  DrawContext context{
-      file,    glm::dmat4{1.0}, glm::dmat4{1.0}, FixedFunctionState{}, SpecularModel::half_vector,
-      warnings};
+  WorkTally work(file);
+  DrawContext context{file,
+                      glm::dmat4{1.0},
+                      glm::dmat4{1.0},
+                      FixedFunctionState{},
+                      SpecularModel::half_vector,
+                      warnings,
+                      work};
   if (const YAML::Node v = root["view"]) context.view = view_matrix(v, file);
   if (const YAML::Node p = root["projection"])
     context.projection = projection_matrix(p, aspect, file);
   apply_state_keys(root, context.view, context.state, file);
   apply_specular_model(root, context.specular_model);
+  check_pixel_draws(scene.width, scene.height, root["draws"], file);
   for (const YAML::Node& draw : root["draws"]) append_draws(draw, context, scene.draws);
   warn_unlit_lights(root, scene, file, warnings);
   return scene;
@@ -99,6 +106,7 @@ Scene build_scene(const YAML::Node& root, const std::string& file,
 LoadedCase load_case(const std::string& path, const std::string& cases_root,
                      const BackendVocabulary& backends) {
   const YAML::Node root = read_case_yaml(path);
+  check_yaml_size(root, path);
   validate_node(root, case_spec(), path, backends);
   LoadedCase c;
   c.path = path;

@@ -36,7 +36,36 @@ Vertex sphere_vertex(double radius, double theta, double phi) {
   return vertex(radius * n, n);
 }
 
+// Counts in 64 bits: a mesh's divisions are checked against kMaxMeshDivisions, their products
+// against the work limits.
+std::uint64_t u64(int n) {
+  return static_cast<std::uint64_t>(n);
+}
+
 }  // namespace
+
+MeshSize sphere_mesh_size(int slices, int stacks, Primitive primitive) {
+  if (primitive == Primitive::triangle_strip)  // a strip of 2 (slices + 1) vertices per stack
+    return {u64(stacks) * 2 * (u64(slices) + 1), u64(stacks) * 2 * u64(slices)};
+  const std::uint64_t triangles = u64(slices) * (2 * u64(stacks) - 2);  // none twice at a pole
+  return {3 * triangles, triangles};
+}
+
+MeshSize cube_mesh_size(Primitive primitive) {
+  return {primitive == Primitive::quads ? 24u : 36u, 12};
+}
+
+MeshSize torus_mesh_size(int sides, int rings, Primitive primitive) {
+  const std::uint64_t triangles = 2 * u64(sides) * u64(rings);
+  if (primitive == Primitive::quad_strip)  // a strip of 2 (sides + 1) vertices per ring
+    return {u64(rings) * 2 * (u64(sides) + 1), triangles};
+  return {3 * triangles, triangles};
+}
+
+MeshSize grid_mesh_size(int n, Primitive primitive) {
+  const std::uint64_t cells = u64(n) * u64(n);
+  return {cells * (primitive == Primitive::quads ? 4 : 6), 2 * cells};
+}
 
 std::vector<MeshPart> sphere_mesh(double radius, int slices, int stacks, Primitive primitive) {
   std::vector<MeshPart> parts;

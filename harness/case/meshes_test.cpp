@@ -153,3 +153,41 @@ TEST_CASE("grid: n x n cells over [-size/2, size/2] in z = 0, normal +z") {
   CHECK(quads[0].vertices.size() == 3 * 3 * 4);
   CHECK(check_winding(quads).wrong == 0);
 }
+
+namespace {
+
+// What a built mesh holds: its vertices and the triangles GL assembles from its parts.
+glc::MeshSize built_size(const std::vector<glc::MeshPart>& parts) {
+  glc::MeshSize size;
+  for (const glc::MeshPart& p : parts) {
+    size.vertices += p.vertices.size();
+    size.triangles += triangles_of(p).size();
+  }
+  return size;
+}
+
+void check_size(const glc::MeshSize& predicted, const std::vector<glc::MeshPart>& parts) {
+  const glc::MeshSize built = built_size(parts);
+  CHECK(predicted.vertices == built.vertices);
+  CHECK(predicted.triangles == built.triangles);
+}
+
+}  // namespace
+
+TEST_CASE("the size a mesh will have is known before it is built, for every primitive") {
+  using glc::Primitive;
+  for (const int a : {3, 4, 7, 32})
+    for (const int b : {2, 3, 5, 16}) {
+      INFO(a << " x " << b);
+      for (const Primitive p : {Primitive::triangle_strip, Primitive::triangles})
+        check_size(glc::sphere_mesh_size(a, b, p), glc::sphere_mesh(1, a, b, p));
+      for (const Primitive p : {Primitive::quad_strip, Primitive::triangles})
+        check_size(glc::torus_mesh_size(a, b + 1, p), glc::torus_mesh(1, 0.3, a, b + 1, p));
+      for (const Primitive p : {Primitive::triangles, Primitive::quads})
+        check_size(glc::grid_mesh_size(a, p), glc::grid_mesh(a, 2, p));
+    }
+  for (const Primitive p : {Primitive::quads, Primitive::triangles})
+    check_size(glc::cube_mesh_size(p), glc::cube_mesh(2, p));
+  // The largest allowed mesh is counted without overflow, and without being built.
+  CHECK(glc::sphere_mesh_size(1024, 1024, Primitive::triangles).vertices == 3u * 1024 * 2046);
+}

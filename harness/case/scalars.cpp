@@ -105,16 +105,28 @@ ScalarValue resolve_scalar(const YAML::Node& node) {
   return ScalarValue{};
 }
 
+namespace {
+
+// A message quotes a long value by its start and its length, not all 50,000 characters.
+std::string shortened(const std::string& text, const char* quote) {
+  constexpr std::size_t kLongest = 60;
+  if (text.size() > kLongest)
+    return quote + text.substr(0, 40) + "..." + quote + " (" + std::to_string(text.size()) +
+           " characters)";
+  return quote + text + quote;
+}
+
+}  // namespace
+
 std::string describe_node(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) return "nothing";
   if (node.IsSequence()) return "a list";
   if (node.IsMap()) return "a mapping";
-  // A message quotes a long value by its start and its length, not all 50,000 characters.
-  constexpr std::size_t kLongest = 60;
-  const std::string& text = node.Scalar();
-  if (text.size() > kLongest)
-    return "'" + text.substr(0, 40) + "...' (" + std::to_string(text.size()) + " characters)";
-  return "'" + text + "'";
+  return shortened(node.Scalar(), "'");
+}
+
+std::string shown_scalar(const YAML::Node& node) {
+  return shortened(node.Scalar(), "");
 }
 
 }  // namespace glc

@@ -23,5 +23,7 @@ ScalarValue resolve_scalar(const YAML::Node& node);
 
 // How a node reads in a message: the scalar's text, or "a list" / "a mapping" / "nothing".
 std::string describe_node(const YAML::Node& node);
+// A scalar as a message shows a number: as written, unquoted, shortened as describe_node does.
+std::string shown_scalar(const YAML::Node& node);
 
 }  // namespace glc

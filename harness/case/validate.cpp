@@ -1,6 +1,7 @@
 #include "harness/case/validate.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "harness/case/load_case.h"
 #include "harness/case/nearest.h"
@@ -34,7 +35,7 @@ struct Context {
 void check(const YAML::Node& node, const Spec& spec, const Context& c);
 
 std::string range_message(const std::string& label, const Range& range, const YAML::Node& n) {
-  std::string m = label + " must be " + range.describe() + ", got " + n.Scalar();
+  std::string m = label + " must be " + range.describe() + ", got " + shown_scalar(n);
   if (!range.gl_error.empty()) m += " (" + range.gl_error + ")";
   return m;
 }
@@ -44,12 +45,20 @@ void check_number(const YAML::Node& node, const Spec& spec, const Context& c) {
     fail_at(c, node, c.label + " must be a number, got " + describe_node(node));
   const ScalarValue v = resolve_scalar(node);
   if (v.type == ScalarType::not_finite)
-    fail_at(c, node, c.label + " must be a finite number, got " + node.Scalar());
+    fail_at(c, node, c.label + " must be a finite number, got " + shown_scalar(node));
   if (v.type != ScalarType::number)
     fail_at(c, node, c.label + " must be a number, got " + describe_node(node));
   if (spec.kind == Kind::integer && !v.integral)
-    fail_at(c, node, c.label + " must be a whole number, got " + node.Scalar());
+    fail_at(c, node, c.label + " must be a whole number, got " + shown_scalar(node));
   if (!spec.range.contains(v.number)) fail_at(c, node, range_message(c.label, spec.range, node));
+  // The harness hands every value to GL as a float (glMaterialfv, glVertex4f, glLoadMatrixf...),
+  // where a larger one becomes infinity, a value whose result spec 2.1.1 leaves unspecified.
+  // 0x1.ffffffp127 is half a float step past the largest float: from there, rounding to
+  // nearest gives infinity.
+  if (!(std::abs(v.number) < 0x1.ffffffp127))
+    fail_at(c, node,
+            c.label + " must fit in a float, below about 3.4e38 in magnitude (GL takes every " +
+                "value as a float, spec 2.1.1), got " + shown_scalar(node));
 }
 
 void check_boolean(const YAML::Node& node, const Context& c) {
@@ -71,7 +80,7 @@ void check_string(const YAML::Node& node, const Spec& spec, const Context& c) {
   // As JSON Schema sees it: a plain 5 or true is a number or a boolean, not text.
   if (resolve_scalar(node).type != ScalarType::string)
     fail_at(c, node,
-            c.label + " must be text, got " + node.Scalar() + " (quote it to make it text)");
+            c.label + " must be text, got " + shown_scalar(node) + " (quote it to make it text)");
   if (spec.backend_name) check_backend(node, c);
   if (spec.capability_name &&
       std::find(c.backends.capabilities.begin(), c.backends.capabilities.end(), node.Scalar()) ==

@@ -14,6 +14,7 @@
 #include <yaml-cpp/eventhandler.h>
 
 #include "harness/case/load_case.h"
+#include "harness/case/work_limits.h"
 #include "harness/text/utf8.h"
 
 namespace glc {
@@ -41,13 +42,13 @@ class DuplicateKeyFinder : public YAML::EventHandler {
   void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
                        YAML::EmitterStyle::value) override {
     node(mark, nullptr);
-    open_.push_back(Frame{false, true, {}});
+    open(mark, false);
   }
   void OnSequenceEnd() override { open_.pop_back(); }
   void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
                   YAML::EmitterStyle::value) override {
     node(mark, nullptr);
-    open_.push_back(Frame{true, true, {}});
+    open(mark, true);
   }
   void OnMapEnd() override { open_.pop_back(); }
 
@@ -57,6 +58,16 @@ class DuplicateKeyFinder : public YAML::EventHandler {
     bool expecting_key = true;
     std::set<std::string> keys;
   };
+
+  // yaml-cpp's own guard stops deep nesting with the message "bad file"; a case nests a few
+  // levels, so past kMaxYamlDepth the case is refused here, saying why.
+  void open(const YAML::Mark& mark, bool mapping) {
+    if (open_.size() >= static_cast<std::size_t>(kMaxYamlDepth))
+      fail(path_, mark,
+           "lists and mappings nest more than " + std::to_string(kMaxYamlDepth) +
+               " levels deep here; a case nests at most a few (cases/README.md \"Limits\")");
+    open_.push_back(Frame{mapping, true, {}});
+  }
 
   // Every node event: inside a mapping, nodes alternate key, value.
   void node(const YAML::Mark& mark, const std::string* scalar) {
@@ -114,9 +125,41 @@ std::optional<YAML::Mark> indentation_tab(const std::string& text, int last_line
                                const YAML::ParserException& e) {
   if (const auto tab = indentation_tab(text, e.mark.line))
     fail(path, *tab, "YAML syntax error: a tab in indentation (YAML indents with spaces only)");
+  // YAML 1.2.2 7.4 limits an implicit key to 1024 characters; yaml-cpp stops past it with a
+  // message about indentation.
+  if (e.msg == "illegal map value" && e.mark.column >= 1024)
+    fail(path, e.mark,
+         "YAML syntax error: a key longer than 1024 characters (YAML's limit for a key without "
+         "'? ')");
   const auto hint = syntax_hints().find(e.msg);
   const std::string why = hint == syntax_hints().end() ? "" : " (" + hint->second + ")";
   fail(path, e.mark, "YAML syntax error: " + e.msg + why);
+}
+
+// A byte position as CaseError's 1-based line and column, both counted in bytes as yaml-cpp's
+// marks are.
+[[noreturn]] void fail_at_byte(const std::string& text, const std::string& path, std::size_t at,
+                               const std::string& what) {
+  const std::size_t newline = at == 0 ? std::string::npos : text.rfind('\n', at - 1);
+  const std::size_t line_start = newline == std::string::npos ? 0 : newline + 1;
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+  throw CaseError(path, line, static_cast<int>(at - line_start) + 1, what);
+}
+
+// YAML 1.2.2 5.1: a stream holds printable characters only: tab, LF, CR, U+0020..U+007E, U+0085,
+// U+00A0..U+D7FF, U+E000..U+FFFD, U+10000.. (yaml-cpp lets a raw NUL or ESC through into the
+// text). The first other one's byte position; the text is valid UTF-8.
+std::optional<std::size_t> first_unprintable(const std::string& text, char32_t& code_point) {
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t n = utf8_sequence_length(text, i, code_point);
+    const char32_t c = code_point;
+    const bool printable = c == 0x09 || c == 0x0A || c == 0x0D || (c >= 0x20 && c <= 0x7E) ||
+                           c == 0x85 || (c >= 0xA0 && c <= 0xD7FF) ||
+                           (c >= 0xE000 && c <= 0xFFFD) || c >= 0x10000;
+    if (!printable) return i;
+    i += n;
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -125,14 +168,20 @@ YAML::Node parse_case_yaml(const std::string& text, const std::string& path) {
   // YAML 1.2 streams are Unicode; a Latin-1 byte would reach every report, and JSON readers
   // refuse such a results.json. The position is counted in bytes, as yaml-cpp's marks are.
   if (const std::optional<std::size_t> at = first_invalid_utf8(text)) {
-    const std::size_t line_start =
-        text.rfind('\n', *at) == std::string::npos ? 0 : text.rfind('\n', *at) + 1;
-    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + *at, '\n'));
     char byte[8];
     std::snprintf(byte, sizeof byte, "\\x%02X", static_cast<unsigned char>(text[*at]));
-    throw CaseError(path, line, static_cast<int>(*at - line_start) + 1,
-                    std::string("the byte ") + byte +
-                        " is not UTF-8; a case file is UTF-8 text (re-save it as UTF-8)");
+    fail_at_byte(text, path, *at,
+                 std::string("the byte ") + byte +
+                     " is not UTF-8; a case file is UTF-8 text (re-save it as UTF-8)");
+  }
+  char32_t c = 0;
+  if (const std::optional<std::size_t> at = first_unprintable(text, c)) {
+    char name[16];
+    std::snprintf(name, sizeof name, "U+%04X", static_cast<unsigned>(c));
+    fail_at_byte(text, path, *at,
+                 std::string("the control character ") + name +
+                     " may not appear in YAML text (YAML 1.2.2 5.1); write it as an escape in "
+                     "a double-quoted string, e.g. \"\\t\"");
   }
   try {
     check_events(text, path);

@@ -1,0 +1,4 @@
+# Bad input: true where a number goes.
+material: {shininess: true}
+draws:
+  - mesh: {sphere: {}}

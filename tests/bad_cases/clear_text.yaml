@@ -1,0 +1,4 @@
+# Bad input: a clear colour as a word.
+clear: black
+draws:
+  - mesh: {sphere: {}}

@@ -1,0 +1,4 @@
+# Bad input: a clear colour of three numbers.
+clear: [0, 0, 0]
+draws:
+  - mesh: {sphere: {}}

@@ -1,0 +1,4 @@
+# Bad input: colour material mode given as a number.
+color_material: {face: front, mode: 2}
+draws:
+  - mesh: {sphere: {}}

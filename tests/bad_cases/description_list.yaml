@@ -1,0 +1,4 @@
+# Bad input: a description given as a list.
+description: [a, b]
+draws:
+  - mesh: {sphere: {}}

@@ -1,0 +1,3 @@
+# Bad input: draws given as one mapping.
+draws:
+  mesh: {sphere: {}}

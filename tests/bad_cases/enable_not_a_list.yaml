@@ -1,0 +1,4 @@
+# Bad input: enable as one word, not a list.
+enable: lighting
+draws:
+  - mesh: {sphere: {}}

@@ -1,0 +1,4 @@
+# Bad input: expect given as a list.
+expect: [reference]
+draws:
+  - mesh: {sphere: {}}

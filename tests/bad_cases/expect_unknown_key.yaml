@@ -1,0 +1,4 @@
+# Bad input: an unknown key under expect.
+expect: {tolerance: 3}
+draws:
+  - mesh: {sphere: {}}

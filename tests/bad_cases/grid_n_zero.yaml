@@ -1,0 +1,3 @@
+# Bad input: a grid of zero cells.
+draws:
+  - mesh: {grid: {n: 0}}

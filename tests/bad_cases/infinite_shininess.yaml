@@ -1,0 +1,4 @@
+# Bad input: .inf as shininess.
+material: {shininess: .inf}
+draws:
+  - mesh: {sphere: {}}

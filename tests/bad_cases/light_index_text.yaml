@@ -1,0 +1,4 @@
+# Bad input: light index as text.
+lights: [{index: zero}]
+draws:
+  - mesh: {sphere: {}}

@@ -1,0 +1,4 @@
+# Bad input: a material given as a list.
+material: [1, 1, 1, 1]
+draws:
+  - mesh: {sphere: {}}

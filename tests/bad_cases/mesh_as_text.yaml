@@ -1,0 +1,3 @@
+# Bad input: a mesh named as text.
+draws:
+  - mesh: sphere

@@ -1,0 +1,3 @@
+# Bad input: a mesh with no shape.
+draws:
+  - mesh: {}

@@ -1,0 +1,3 @@
+# Bad input: a draw that is null.
+draws:
+  - ~

@@ -1,0 +1,4 @@
+# Bad input: a light entry that is null.
+lights: [~]
+draws:
+  - mesh: {sphere: {}}

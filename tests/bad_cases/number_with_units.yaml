@@ -1,0 +1,4 @@
+# Bad input: a number with units.
+material: {shininess: 10px}
+draws:
+  - mesh: {sphere: {}}

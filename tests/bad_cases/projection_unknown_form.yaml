@@ -1,0 +1,4 @@
+# Bad input: an unknown projection form.
+projection: {fisheye: {}}
+draws:
+  - mesh: {sphere: {}}

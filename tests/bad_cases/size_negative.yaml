@@ -1,0 +1,4 @@
+# Bad input: a negative width.
+size: [-16, 16]
+draws:
+  - mesh: {sphere: {}}

@@ -1,0 +1,3 @@
+# Bad input: mesh slices past 64 bits.
+draws:
+  - mesh: {sphere: {slices: 99999999999999999999999}}

@@ -1,0 +1,3 @@
+# Bad input: a sphere of one stack.
+draws:
+  - mesh: {sphere: {stacks: 1}}

@@ -1,0 +1,4 @@
+# Bad input: a tag that is a list.
+tags: [spot, [nested]]
+draws:
+  - mesh: {sphere: {}}

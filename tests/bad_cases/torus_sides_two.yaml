@@ -1,0 +1,3 @@
+# Bad input: a torus of two sides.
+draws:
+  - mesh: {torus: {sides: 2}}

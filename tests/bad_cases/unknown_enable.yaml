@@ -1,0 +1,4 @@
+# Bad input: an unknown capability to enable.
+enable: [lighting, fog]
+draws:
+  - mesh: {sphere: {}}

@@ -1,0 +1,3 @@
+# Bad input: a sphere as quads.
+draws:
+  - mesh: {sphere: {primitive: quads}}

@@ -1,0 +1,4 @@
+# Bad input: shade_model smoth.
+shade_model: smoth
+draws:
+  - mesh: {sphere: {}}

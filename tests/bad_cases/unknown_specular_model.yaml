@@ -1,0 +1,4 @@
+# Bad input: an unknown specular model.
+specular_model: phong
+draws:
+  - mesh: {sphere: {}}

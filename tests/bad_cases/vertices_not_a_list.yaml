@@ -1,0 +1,3 @@
+# Bad input: vertices given as one mapping.
+draws:
+  - vertices: {position: [0, 0, 0]}

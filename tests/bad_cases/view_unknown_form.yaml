@@ -1,0 +1,4 @@
+# Bad input: an unknown view form.
+view: {orbit: {}}
+draws:
+  - mesh: {sphere: {}}

@@ -1,0 +1,2 @@
+# Bad input: a file of only a YAML directive.
+%YAML 1.2

@@ -1,0 +1,2 @@
+# Bad input: a document that is only null (~).
+~

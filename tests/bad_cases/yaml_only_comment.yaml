@@ -1,0 +1,1 @@
+# Bad input: a file of only a comment.

@@ -1,0 +1,2 @@
+# Bad input: a document that is a single number.
+42
