@@ -7,6 +7,7 @@
 #include "harness/case/build_draws.h"
 #include "harness/case/build_expectations.h"
 #include "harness/case/build_state.h"
+#include "harness/case/gl_floats.h"
 #include "harness/case/key_spec.h"
 #include "harness/case/reading.h"
 #include "harness/case/transforms.h"
@@ -114,6 +115,7 @@ LoadedCase load_case(const std::string& path, const std::string& cases_root,
   c.description = root["description"] ? root["description"].Scalar() : "";
   c.tags = case_tags(c.name, root["tags"]);
   c.scene = build_scene(root, path, c.warnings);
+  round_to_gl_floats(c.scene);
   c.scene.name = c.name;
   c.expect = build_expectations(root["expect"], any_reflection_specular(c.scene), path, backends);
   return c;

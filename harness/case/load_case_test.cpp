@@ -54,7 +54,8 @@ TEST_CASE("an omitted key takes GL's initial value (spec 6.2, tables 6.5-6.11)")
   CHECK_FALSE(d.state.enable.lighting);
   CHECK_FALSE(d.state.enable.depth_test);
   for (const glc::Light& l : d.state.lights) CHECK_FALSE(l.enabled);
-  CHECK(d.state.front_material.diffuse == glc::Rgba{0.8, 0.8, 0.8, 1});
+  // GL holds its state in floats: 0.8 is float(0.8) (gl_floats.h).
+  CHECK(d.state.front_material.diffuse == glc::Rgba{0.8f, 0.8f, 0.8f, 1});
   CHECK(d.vertices[2].normal == glm::dvec3{0, 0, 1});
   CHECK(d.vertices[2].color == glc::Rgba{1, 1, 1, 1});
   CHECK(d.vertices[1].position == glm::dvec4{1, 0, 0, 1});
@@ -125,7 +126,8 @@ TEST_CASE("perspective without aspect uses the framebuffer's width / height") {
 size: [200, 100]
 projection: {perspective: {fovy: 90, near: 1, far: 10}}
 )") + kTriangle);
-  const glm::dmat4 expected = glm::perspective(glm::radians(90.0), 2.0, 1.0, 10.0);
+  // As glLoadMatrixf receives it (gl_floats.h).
+  const glm::dmat4 expected = glm::mat4(glm::perspective(glm::radians(90.0), 2.0, 1.0, 10.0));
   CHECK(c.scene.draws[0].projection == expected);
   CHECK(c.scene.draws[0].projection[0][0] == Approx(0.5));  // cot(45 degrees) / aspect
 }
@@ -312,4 +314,33 @@ TEST_CASE("lights listed without lighting enabled warn: GL ignores them") {
 TEST_CASE("a list where a name is expected lists the names") {
   CHECK(error_of(std::string("shade_model: [flat]\n") + kTriangle) ==
         "1:14: shade_model must be a name, got a list (expected one of: smooth, flat)");
+}
+
+TEST_CASE("the scene holds what GL receives: values rounded to float, larger ones refused") {
+  // 0.1 and 1e-46 are not floats: glMaterialfv gets float(0.1), and 0 (1e-46 is below the
+  // smallest float denormal). The depth range goes through glDepthRange, which takes doubles.
+  const glc::LoadedCase c = load_text(std::string(R"(
+depth_range: [0.1, 1]
+material: {diffuse: [0.1, 1e-46, 3.0e38, 1]}
+lights: [{index: 0, position: [16777217, 0, 1, 0]}]
+)") + kTriangle);
+  const glc::Draw& d = c.scene.draws[0];
+  CHECK(d.state.front_material.diffuse == glc::Rgba{0.1f, 0.0, 3.0e38f, 1});
+  CHECK(d.state.front_material.diffuse.x != 0.1);
+  CHECK(d.state.lights[0].position.x == 16777216.0);  // 2^24 + 1 is not a float
+  CHECK(c.scene.depth_range_near == 0.1);
+  // Past float range GL would get infinity, whose result spec 2.1.1 leaves unspecified; the
+  // last is half a float step past the largest float, which rounds to infinity.
+  for (const char* value : {"1e308", "-3.5e38", "340282356779733661637539395458142568448"}) {
+    INFO(value);
+    try {
+      load_text(std::string("material: {diffuse: [") + value + ", 1, 1, 1]}\n" + kTriangle);
+      FAIL("accepted " << value);
+    } catch (const glc::CaseError& e) {
+      CHECK(e.message.find("must fit in a float") != std::string::npos);
+      CHECK(e.message.find("spec 2.1.1") != std::string::npos);
+    }
+  }
+  CHECK_NOTHROW(
+      load_text("material: {diffuse: [3.4028234e38, 1, 1, 1]}\n" + std::string(kTriangle)));
 }
