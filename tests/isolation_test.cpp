@@ -14,6 +14,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "harness/backends/catalog.h"
+#include "harness/case/load_case.h"
 #include "harness/isolation/isolated_render.h"
 
 namespace glc {
@@ -227,6 +229,57 @@ TEST_CASE("the child's environment names the Gallium driver its backend needs") 
   CHECK(has(device, "LIBGL_ALWAYS_SOFTWARE=1") == 0);
   CHECK(has(device, "GALLIUM_DRIVER=llvmpipe") == 0);
   unsetenv("GALLIUM_DRIVER");
+}
+
+// The reference renders in a worker too (render_case.h), under the bounds a Mesa render has:
+// a case within the loader's work limits can still ask for more memory or time than a render
+// is given, and that must become a result, not the end of the parent.
+TEST_CASE("the reference renders in a worker, bounded like Mesa: out of memory and timeout") {
+  const Scratch scratch;
+  // 8192 x 8192 pixels: the reference's double colour and depth buffers take 2.5 GiB.
+  const std::string huge = scratch.write("huge.yaml", R"(size: [8192, 8192]
+draws:
+  - vertices: [{position: [-1, -1, 0]}, {position: [1, -1, 0]}, {position: [0, 1, 0]}]
+)");
+  IsolationOptions small = options();
+  small.address_space_mib = 1024;
+  const RenderResult out_of_memory = render_isolated(huge, "reference", small);
+  INFO(describe(out_of_memory));
+  REQUIRE(out_of_memory.failure);
+  CHECK(out_of_memory.failure->kind != Kind::not_supported);
+  CHECK(out_of_memory.failure->kind != Kind::timeout);
+  // 130,050 lit triangles over 4 megapixels take the reference seconds, not 50 ms.
+  const std::string slow = scratch.write("slow.yaml", R"(size: [2048, 2048]
+enable: [lighting]
+lights: [{index: 0}]
+draws:
+  - mesh: {grid: {n: 255, size: 2}}
+)");
+  const RenderResult timed_out = render_isolated(slow, "reference", options(0.05));
+  INFO(describe(timed_out));
+  REQUIRE(timed_out.failure);
+  CHECK(timed_out.failure->kind == Kind::timeout);
+}
+
+TEST_CASE("a reference in a worker keeps its coverage profile") {
+  const Scratch scratch;
+  const std::string sphere = scratch.write("sphere.yaml", kLitSphere);
+  for (const bool softpipe : {false, true}) {
+    WorkerRequest request;
+    request.case_path = sphere;
+    request.backend = "reference";
+    request.softpipe_coverage = softpipe;
+    const RenderResult child = render_isolated(request, options());
+    INFO(describe(child));
+    REQUIRE_FALSE(child.failure);
+    const LoadedCase loaded = load_case(sphere, "cases", backend_vocabulary());
+    const RenderResult here =
+        make_backend(BackendRequest{"reference", softpipe ? CoverageProfile::softpipe()
+                                                          : CoverageProfile::llvmpipe()})
+            ->render(loaded.scene);
+    REQUIRE_FALSE(here.failure);
+    CHECK(child.image->rgba8 == here.image->rgba8);
+  }
 }
 
 }  // namespace

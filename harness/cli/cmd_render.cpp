@@ -4,7 +4,8 @@
 // nothing written. 3: the backend is not supported here (the reason on stderr). 1: any other
 // failure (GL error, shader compile error, crash, timeout), the message on stderr.
 //
-// Mesa backends render in a child process, a worker (harness/isolation/isolated_render.h).
+// Every backend, the reference too, renders in a child process, a worker, under the time limit
+// and the address-space bound (harness/isolation/isolated_render.h).
 #include <cstdio>
 #include <string>
 
@@ -54,9 +55,7 @@ int cmd_render(const Args& argv) {
     return *exit;
   print_warnings(loaded.warnings);
   try {
-    return report(args, needs_isolation(args.backend)
-                            ? render_isolated(args.case_path, args.backend, args.isolation)
-                            : backend_for(args)->render(loaded.scene));
+    return report(args, render_isolated(args.case_path, args.backend, args.isolation));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "glconform render: %s\n", e.what());
     return kFailed;

@@ -151,6 +151,10 @@ RenderResult render_isolated(const std::string& case_path, const std::string& ba
   WorkerRequest request;
   request.case_path = case_path;
   request.backend = backend;
+  return render_isolated(std::move(request), options);
+}
+
+RenderResult render_isolated(WorkerRequest request, const IsolationOptions& options) {
   return run_worker(std::move(request), options, options.timeout_seconds).result;
 }
 

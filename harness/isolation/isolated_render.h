@@ -16,6 +16,7 @@
 
 #include "harness/backends/backend.h"
 #include "harness/isolation/timing.h"
+#include "harness/isolation/worker_request.h"
 
 namespace glc {
 
@@ -39,6 +40,9 @@ bool needs_isolation(const std::string& backend);
 
 RenderResult render_isolated(const std::string& case_path, const std::string& backend,
                              const IsolationOptions& options = {});
+// The same for a request that says more (a reference's coverage profile); its result_dir and
+// the bounds are the options'.
+RenderResult render_isolated(WorkerRequest request, const IsolationOptions& options = {});
 
 // One warm-up and `repeat` timed renders in one worker, so the warm-up warms what the timed
 // renders then use; the deadline is the options' timeout for each of the repeat + 1 renders.

@@ -36,6 +36,7 @@ TEST_CASE("the worker accepts exactly the arguments the parent builds") {
   r.size = FramebufferSize{512, 256};
   r.address_space_mib = 2048;
   r.egl_device = 1;
+  r.softpipe_coverage = true;
   const WorkerRequest back = parse_worker_arguments(worker_arguments(r));
   CHECK(back.case_path == r.case_path);
   CHECK(back.backend == r.backend);
@@ -46,10 +47,12 @@ TEST_CASE("the worker accepts exactly the arguments the parent builds") {
   CHECK(back.size->height == 256);
   CHECK(back.address_space_mib == 2048);
   CHECK(back.egl_device == 1);
+  CHECK(back.softpipe_coverage);
   const WorkerRequest once =
       parse_worker_arguments({"c.yaml", "--backend", "osmesa", "--result", "d"});
   CHECK(once.repeat == 0);
   CHECK_FALSE(once.size);
+  CHECK_FALSE(once.softpipe_coverage);
   CHECK_THROWS_WITH(parse_worker_arguments({"c.yaml", "--backend", "osmesa"}),
                     "a worker needs CASE, --backend and --result");
   CHECK_THROWS_WITH(parse_size("--size", "512x0"),

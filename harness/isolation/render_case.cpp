@@ -14,14 +14,6 @@ RenderResult failed(RenderFailure::Kind kind, std::string message) {
   return r;
 }
 
-RenderResult render_in_process(const Scene& scene, const RenderVariant& v) {
-  std::unique_ptr<Backend> backend = make_backend(BackendRequest{
-      v.backend, v.softpipe_coverage ? CoverageProfile::softpipe() : CoverageProfile::llvmpipe()});
-  if (!backend)
-    return failed(RenderFailure::Kind::not_supported, v.backend + " is not a known backend");
-  return backend->render(scene);
-}
-
 }  // namespace
 
 std::string RenderVariant::label() const {
@@ -32,8 +24,11 @@ RenderResult render_variant(const LoadedCase& loaded, const RenderVariant& varia
   if (std::optional<std::string> why = cannot_render(variant.backend, loaded.expect.reference_only))
     return failed(RenderFailure::Kind::not_supported, *why);
   try {
-    if (needs_isolation(variant.backend)) return render_isolated(loaded.path, variant.backend);
-    return render_in_process(loaded.scene, variant);
+    WorkerRequest request;
+    request.case_path = loaded.path;
+    request.backend = variant.backend;
+    request.softpipe_coverage = variant.softpipe_coverage;
+    return render_isolated(std::move(request));
   } catch (const std::exception& e) {
     return failed(RenderFailure::Kind::other, variant.label() + ": " + e.what());
   }

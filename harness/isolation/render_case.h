@@ -1,7 +1,10 @@
 // How every product renders a case on a backend: not at all where the catalog says the backend
-// cannot render the case (not_supported, with the reason); the CPU reference in this process
-// (pure, thread-safe, no driver to crash); every Mesa backend in a child process with a
-// timeout (isolated_render.h). Never throws: an exception becomes a RenderFailure.
+// cannot render the case (not_supported, with the reason); else in a worker, a child process
+// with a time limit and an address-space bound (isolated_render.h). The CPU reference renders
+// there too: its work grows with what the case asks for (bounded by harness/case/work_limits.h,
+// but a 8192 x 8192 framebuffer of doubles alone takes 2.5 GiB), and a case must not be able to
+// exhaust the memory or the time of the run, the grading or the search that loads it. Never
+// throws: an exception becomes a RenderFailure.
 #pragma once
 
 #include <string>

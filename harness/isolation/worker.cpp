@@ -48,7 +48,8 @@ int worker_main(const std::vector<std::string>& args) {
   std::unique_ptr<Backend> backend;
   try {
     request = parse_worker_arguments(args);
-    BackendRequest wanted{request.backend};
+    BackendRequest wanted{request.backend, request.softpipe_coverage ? CoverageProfile::softpipe()
+                                                                     : CoverageProfile::llvmpipe()};
     wanted.egl_device = request.egl_device;
     backend = make_backend(wanted);
     if (!backend) throw std::invalid_argument(unknown_backend(request.backend));

@@ -45,6 +45,10 @@ std::vector<std::string> worker_arguments(const WorkerRequest& r) {
     args.push_back("--size");
     args.push_back(std::to_string(r.size->width) + "x" + std::to_string(r.size->height));
   }
+  if (r.softpipe_coverage) {
+    args.push_back("--coverage");
+    args.push_back("softpipe");
+  }
   if (r.egl_device) {
     args.push_back("--egl-device");
     args.push_back(std::to_string(*r.egl_device));
@@ -75,7 +79,11 @@ WorkerRequest parse_worker_arguments(const std::vector<std::string>& args) {
       r.size = parse_size(a, v);
     else if (a == "--address-space-mib")
       r.address_space_mib = positive(a, v);
-    else if (a == "--egl-device") {
+    else if (a == "--coverage") {
+      if (v != "softpipe" && v != "llvmpipe")
+        throw std::invalid_argument("--coverage expects llvmpipe or softpipe, got '" + v + "'");
+      r.softpipe_coverage = v == "softpipe";
+    } else if (a == "--egl-device") {
       const std::optional<long> device = whole_number(v);
       if (!device || *device < 0)
         throw std::invalid_argument("--egl-device expects a device index (0, 1, ...), got '" + v +

@@ -1,7 +1,8 @@
 // The one protocol between glconform and its render workers (docs/architecture.md "Isolation of
 // Mesa renders"). The parent starts `PROGRAM worker CASE --backend B --result DIR [--repeat N]
-// [--size WxH] [--address-space-mib N] [--egl-device N]`, PROGRAM being glconform-worker beside
-// the executable (it starts without OpenImageIO) or glconform itself; the worker leaves in DIR
+// [--size WxH] [--address-space-mib N] [--egl-device N] [--coverage softpipe]`, PROGRAM being
+// glconform-worker beside the executable (it starts without OpenImageIO) or glconform itself; the
+// worker leaves in DIR
 //   info.txt     status, renderer, version, seconds, message (render_info.h);
 //   image.rgba   the (last) image (harness/image/raw_image.h);
 //   times.txt    with --repeat N: one line of seconds per timed render, the warm-up left out.
@@ -25,6 +26,7 @@ struct WorkerRequest {
   std::optional<FramebufferSize> size;  // overrides the case's `size`
   long address_space_mib = 4096;        // the worker's RLIMIT_AS, set before Mesa is loaded
   std::optional<int> egl_device;        // egl only: render on EGL device N
+  bool softpipe_coverage = false;       // a reference only: with softpipe's coverage rules
 };
 
 // The arguments after `PROGRAM worker`.
