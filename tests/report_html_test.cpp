@@ -31,9 +31,13 @@ TEST_CASE("report.html renders in headless Chromium without script errors or bro
   write_text(dir / "cases/demo/pass.yaml",
              sphere_case("expect:\n  compare:\n    - {expected: reference, actual: "
                          "reference-float}\n"));
-  write_text(dir / "cases/demo/fail.yaml",
-             sphere_case("expect:\n  compare:\n    - {expected: reference, actual: "
-                         "reference-phong, threshold: 0, edge: 0}\n"));
+  const std::string phong_fails = sphere_case(
+      "expect:\n  compare:\n    - {expected: reference, actual: reference-phong, threshold: 0, "
+      "edge: 0}\n");
+  write_text(dir / "cases/demo/fail.yaml", phong_fails);
+  // A name with every character a link can break on: its images must load too. It fails like
+  // demo/fail and sorts before it, so its row is at the top of the page, where lazy images load.
+  write_text(dir / "cases/demo/a#b%41 c \xC3\xA9?.yaml", phong_fails);
   const std::string cases = (dir / "cases").string();
   const CommandResult run = run_glconform("run '" + cases + "' --cases-root '" + cases +
                                           "' --out '" + (dir / "report").string() + "'");
@@ -45,6 +49,7 @@ TEST_CASE("report.html renders in headless Chromium without script errors or bro
   REQUIRE_FALSE(dom.empty());
   CHECK_THAT(dom, Catch::Contains("data-report=\"ready\""));
   CHECK_THAT(dom, Catch::Contains("data-broken-images=\"0\""));
+  CHECK_THAT(dom, Catch::Contains("src=\"images/demo/a%23b%2541%20c%20%C3%A9%3F/reference.png\""));
   CHECK(dom.find("demo/fail") < dom.find("demo/pass", dom.find("<section")));
 
   const fs::path shot = dir / "screenshot.png";

@@ -1,5 +1,6 @@
 // glconform run: plan (load every case first; a bad one exits 2 before anything renders), run,
-// print the summary table and where the report is. Exit 0 / 1 / 2 as docs/architecture.md says.
+// print the summary table and where the report is. Exit 0 / 1 / 2 / 4 as docs/architecture.md
+// says.
 #include <unistd.h>
 
 #include <cstdio>
@@ -55,7 +56,7 @@ int cmd_run(const Args& args) {
   options.runner.terminal = ::isatty(::fileno(options.runner.progress)) != 0;
   const RunReport report = run_suite(plan, options.runner);
   print_summary(report, options.runner.junit);
-  return report.any_run_failure() ? 1 : 0;
+  return run_exit_code(report);
 }
 
 }  // namespace glc

@@ -23,7 +23,9 @@ options:
   -h, --help         this text
 
 exit: 0 every comparison passed or failed as a recorded known deviation; 1 any failure, crash,
-      timeout or unexpected pass; 2 bad input (options or a case), nothing written
+      timeout or unexpected pass; 2 bad input (options or a case), nothing written; 4 a file
+      of the report (results.json, report.html, the JUnit file, an image) could not be
+      written, e.g. on a full disk: the file and the error are printed, and the run stops
 )";
 
 const char* const kRenderHelp = R"(usage: glconform render CASE --backend B -o OUT.png [options]

@@ -1,50 +1,38 @@
 #include "harness/image/png_io.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
-#include <unistd.h>
-#include <cstdio>
-#include <filesystem>
 #include <stdexcept>
+#include <string_view>
+
+#include "harness/image/atomic_file.h"
 
 namespace glc {
 namespace {
 
-namespace fs = std::filesystem;
-
-std::string temporary_beside(const std::string& path) {
-  // Same directory, so the final rename is atomic; pid-tagged so parallel writers never share.
-  const fs::path p(path);
-  return (p.parent_path() /
-          ("." + p.filename().string() + "." + std::to_string(::getpid()) + ".tmp.png"))
-      .string();
-}
-
-// Writes `channels`-channel 8-bit rows given bottom row first (GL order) as a PNG, top row first.
+// Encodes `channels`-channel 8-bit rows given bottom row first (GL order) as a PNG in memory,
+// top row first, then writes it through write_file_atomically, which checks every byte of it
+// onto the disk (OpenImageIO's own file output does not report a failed flush at close).
 void write_rows(const std::string& path, int width, int height, int channels,
                 const std::uint8_t* gl_order_pixels) {
-  const std::string tmp = temporary_beside(path);
-  auto out = OIIO::ImageOutput::create(tmp);
-  if (!out) throw std::runtime_error(path + ": cannot write PNG: " + OIIO::geterror());
+  std::vector<unsigned char> bytes;
+  OIIO::Filesystem::IOVecOutput memory(bytes);
+  auto out = OIIO::ImageOutput::create("png");
+  if (!out) throw std::runtime_error(path + ": not written: no PNG writer: " + OIIO::geterror());
   OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
   spec.attribute("oiio:UnassociatedAlpha", 1);
-  if (!out->open(tmp, spec)) throw std::runtime_error(path + ": " + out->geterror());
+  if (!out->set_ioproxy(&memory) || !out->open(path, spec))
+    throw std::runtime_error(path + ": not written: cannot encode PNG: " + out->geterror());
   // A negative y stride starting at the top GL row writes rows top first without a copy.
   const auto row = static_cast<OIIO::stride_t>(width) * channels;
   const std::uint8_t* top_row = gl_order_pixels + static_cast<std::size_t>(height - 1) * row;
-  const bool ok = out->write_image(OIIO::TypeDesc::UINT8, top_row, OIIO::AutoStride, -row);
-  const std::string err = ok ? std::string() : out->geterror();
-  out->close();
-  if (!ok) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": " + err);
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot rename into place: " + ec.message());
-  }
+  const bool written = out->write_image(OIIO::TypeDesc::UINT8, top_row, OIIO::AutoStride, -row);
+  const bool closed = out->close();
+  if (!written || !closed)
+    throw std::runtime_error(path + ": not written: cannot encode PNG: " + out->geterror());
+  write_file_atomically(
+      path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 }  // namespace

@@ -11,11 +11,14 @@
 
 namespace glc {
 
-// Writes the RGBA8 pixels atomically (a temporary file beside `path`, then rename). Throws
-// std::runtime_error with the path and OpenImageIO's message on failure.
+// Encodes the RGBA8 pixels in memory and writes them with write_file_atomically
+// (atomic_file.h): a PNG that cannot be written completely never appears under `path`, and
+// whatever was there stays. Throws std::runtime_error naming the path and the OS error (or
+// OpenImageIO's message) on failure.
 void write_png(const std::string& path, const Image& image);
 
-// Writes a one-channel mask (0/1 values scaled to 0/255), GL window order in, top row first out.
+// Writes a one-channel mask (0/1 values scaled to 0/255), GL window order in, top row first out,
+// as write_png writes.
 void write_mask_png(const std::string& path, int width, int height,
                     const std::vector<std::uint8_t>& mask);
 

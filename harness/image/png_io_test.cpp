@@ -4,7 +4,11 @@
 #include <unistd.h>
 #include <catch2/catch.hpp>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
+
+#include "harness/image/file_limit_test.h"
 
 namespace {
 
@@ -56,4 +60,26 @@ TEST_CASE("A failed write leaves no file behind", "[png]") {
   std::filesystem::remove(path);
   REQUIRE_THROWS(glc::write_png(path, empty));
   CHECK_FALSE(std::filesystem::exists(path));
+}
+
+TEST_CASE("A PNG the disk cannot hold leaves the old file whole and no temporary", "[png]") {
+  // Noise does not compress: far more than the 512 bytes the child may write to a file.
+  glc::Image noise(64, 64);
+  for (std::size_t i = 0; i < noise.rgba8.size(); ++i)
+    noise.rgba8[i] = static_cast<std::uint8_t>((i * 2654435761u) >> 13);
+  const std::filesystem::path dir = temp_path("glc_png_full");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "golden.png").string();
+  glc::Image old(2, 2);
+  glc::write_png(path, old);
+  const auto old_size = std::filesystem::file_size(path);
+  const std::string error =
+      glc::test::error_with_file_limit(512, [&] { glc::write_png(path, noise); });
+  CHECK_THAT(error, Catch::Matchers::Contains(path + ": not written: ") &&
+                        Catch::Matchers::Contains(std::strerror(EFBIG)));
+  CHECK(std::filesystem::file_size(path) == old_size);
+  CHECK(glc::read_png(path).rgba8 == old.rgba8);
+  CHECK(std::distance(std::filesystem::directory_iterator(dir), {}) == 1);
+  std::filesystem::remove_all(dir);
 }

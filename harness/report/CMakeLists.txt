@@ -1,1 +1,1 @@
-glc_folder_library(glc_report LINK glc_case glc_compare glc_text)
+glc_folder_library(glc_report LINK glc_case glc_compare glc_image glc_text)

@@ -1,12 +1,7 @@
-// Reports are rewritten as results arrive; each write goes to a temporary file beside the target
-// and is renamed over it, so a reader (or an interrupted run) only ever sees a whole file.
+// The atomic writer is harness/image/atomic_file.h: image/ is the first folder that writes files,
+// and PNGs must go through the same checked writer as the reports. This header keeps the files
+// that include it by this path (cli/cmd_grade.cpp, cli/cmd_bench.cpp, bench/bench_cases.cpp)
+// building until they name the writer's own header.
 #pragma once
 
-#include <string>
-
-namespace glc {
-
-// Creates missing parent directories. Throws std::runtime_error naming the path on failure.
-void write_file_atomically(const std::string& path, const std::string& content);
-
-}  // namespace glc
+#include "harness/image/atomic_file.h"

@@ -6,6 +6,7 @@
 
 #include "harness/report/html_assets.h"
 #include "harness/report/stats_text.h"
+#include "harness/report/url_path.h"
 #include "harness/text/escape.h"
 
 namespace glc {
@@ -15,6 +16,11 @@ namespace fs = std::filesystem;
 
 std::string esc(const std::string& s) {
   return xml_escape(s);
+}
+
+// Every href and src of the page: the path percent-encoded, then HTML-escaped.
+std::string link(const std::string& path) {
+  return esc(url_path(path));
 }
 
 // A link from the page to the case file, relative so the report directory can be moved with
@@ -30,7 +36,7 @@ std::string figure(const std::string& image, const std::string& css_class,
   if (image.empty())
     return "<figure><div class=\"missing\">no image: " + esc(failure) + "</div><figcaption>" +
            esc(caption) + "</figcaption></figure>";
-  return "<figure><img class=\"" + css_class + "\" src=\"" + esc(image) + "\" alt=\"" +
+  return "<figure><img class=\"" + css_class + "\" src=\"" + link(image) + "\" alt=\"" +
          esc(caption) + "\" width=\"256\" loading=\"lazy\"><figcaption class=\"" + css_class +
          "\">" + esc(caption) + "</figcaption></figure>";
 }
@@ -62,7 +68,7 @@ std::string row(const RunReport& report, const ComparisonRecord& r) {
   const std::string status = status_name(r.status);
   std::string out = "<section class=\"row " + status + (fails_run(r.status) ? " failing" : "") +
                     "\"><h2><span class=\"badge\">" + status + "</span><a href=\"" +
-                    esc(case_href(report, r.case_info.path)) + "\">" + esc(r.case_info.name) +
+                    link(case_href(report, r.case_info.path)) + "\">" + esc(r.case_info.name) +
                     "</a><span class=\"pair\">" + esc(r.pair()) + "</span></h2>";
   if (!r.case_info.description.empty()) out += "<div>" + esc(r.case_info.description) + "</div>";
   out += chips(r.case_info) + "<div class=\"stats\">" + esc(details(r)) + "</div>";
@@ -77,7 +83,7 @@ std::string row(const RunReport& report, const ComparisonRecord& r) {
                   "");
   out += "</div>";
   if (!r.expected.image.empty() && !r.actual.image.empty())
-    out += "<div><button class=\"flicker\" data-expected=\"" + esc(r.expected.image) +
+    out += "<div><button class=\"flicker\" data-expected=\"" + link(r.expected.image) +
            "\">flicker</button> alternates expected and actual in the actual slot; click an "
            "image to zoom</div>";
   return out + "</section>\n";
@@ -87,6 +93,9 @@ std::string banner(const RunReport& report) {
   const bool bad = report.any_run_failure();
   std::string text = bad ? "FAIL: at least one fail, crash, timeout or unexpected pass"
                          : "PASS: every comparison passed or failed as recorded";
+  if (const std::size_t n = report.unwritten.size())
+    text = "FAIL: " + std::to_string(n) + (n == 1 ? " file" : " files") +
+           " of this report could not be written (the run's output names them)";
   std::string cls = bad ? "bad" : "ok";
   if (!report.complete) {
     text = "INCOMPLETE: " + std::to_string(report.cases_done) + " of " +

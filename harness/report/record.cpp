@@ -8,6 +8,7 @@ std::string CaseInfo::folder() const {
 }
 
 bool RunReport::any_run_failure() const {
+  if (!unwritten.empty()) return true;
   for (const ComparisonRecord& r : records)
     if (fails_run(r.status)) return true;
   return false;

@@ -48,6 +48,13 @@ struct ComparisonRecord {
   std::string pair() const { return expected.variant + " vs " + actual.variant; }
 };
 
+// A file of the report (results.json, report.html, the JUnit file, an image) that could not be
+// written, and why: the error names the file and the OS error.
+struct UnwrittenFile {
+  std::string path;
+  std::string error;
+};
+
 struct RunReport {
   std::string out_dir;      // where report.html and results.json live
   std::string command;      // the command line, for reproduction
@@ -58,7 +65,9 @@ struct RunReport {
   int cases_done = 0;
   double elapsed_seconds = 0;
   std::vector<ComparisonRecord> records;
+  std::vector<UnwrittenFile> unwritten;  // each file at most once
 
+  // A fail, timeout, crash or unexpected pass, or a file of the report not written.
   bool any_run_failure() const;
 };
 

@@ -153,6 +153,30 @@ TEST_CASE("the HTML page puts failures first and has every row") {
   CHECK(html.find("https://") == std::string::npos);
 }
 
+TEST_CASE("the HTML page percent-encodes every image and case link of an odd case name") {
+  RunReport report = sample();
+  report.records = {record("odd/a#b%41 c \xC3\xBC?", "osmesa", Status::fail, 2)};
+  const std::string html = report_html(report);
+  const std::string dir = "images/odd/a%23b%2541%20c%20%C3%BC%3F/";
+  CHECK_THAT(html, Catch::Contains("src=\"" + dir + "reference.png\""));
+  CHECK_THAT(html, Catch::Contains("src=\"" + dir + "osmesa.png\""));
+  CHECK_THAT(html, Catch::Contains("src=\"" + dir + "heat.png\""));
+  CHECK_THAT(html, Catch::Contains("data-expected=\"" + dir + "reference.png\""));
+  CHECK_THAT(html, Catch::Contains("odd/a%23b%2541%20c%20%C3%BC%3F.yaml\""));  // the case link
+  CHECK_THAT(html, Catch::Contains(">odd/a#b%41 c \xC3\xBC?</a>"));  // the text stays as it is
+}
+
+TEST_CASE("a report file or image that could not be written fails the run and says so") {
+  RunReport report = sample();
+  report.records = {record("spot/a", "osmesa", Status::pass, 1)};
+  CHECK_FALSE(report.any_run_failure());
+  report.unwritten = {{"/tmp/r/images/spot/a/heat.png",
+                       "/tmp/r/images/spot/a/heat.png: not written: write failed after 0 of "
+                       "90 bytes: File too large"}};
+  CHECK(report.any_run_failure());
+  CHECK_THAT(report_html(report), Catch::Contains("1 file of this report could not be written"));
+}
+
 TEST_CASE("feature labels carry the spec sections") {
   Features f;
   f.lighting = true;

@@ -62,7 +62,20 @@ Status failure_status(RenderFailure::Kind k) {
   }
 }
 
-Rendered render_and_save(const LoadedCase& c, const RenderVariant& v, const fs::path& out_dir) {
+// Writes one image of the report, or lists it as not written; returns whether it was written.
+template <typename Write>
+bool save_image(const fs::path& path, Write write, std::vector<UnwrittenFile>& unwritten) {
+  try {
+    write(path.string());
+    return true;
+  } catch (const std::exception& e) {
+    unwritten.push_back({path.string(), e.what()});
+    return false;
+  }
+}
+
+Rendered render_and_save(const LoadedCase& c, const RenderVariant& v, const fs::path& out_dir,
+                         std::vector<UnwrittenFile>& unwritten) {
   Rendered r{render_variant(c, v), {}};
   r.info = {v.label(), r.result.renderer, r.result.version, r.result.seconds, {}, {}};
   if (r.result.failure) {
@@ -71,13 +84,11 @@ Rendered render_and_save(const LoadedCase& c, const RenderVariant& v, const fs::
     return r;
   }
   const fs::path rel = fs::path("images") / c.name / (file_stem(v) + ".png");
-  try {
-    fs::create_directories((out_dir / rel).parent_path());
-    write_png((out_dir / rel).string(), *r.result.image);
+  const auto write = [&](const std::string& path) { write_png(path, *r.result.image); };
+  if (save_image(out_dir / rel, write, unwritten))
     r.info.image = rel.generic_string();
-  } catch (const std::exception& e) {
-    r.info.failure = std::string("image not written: ") + e.what();
-  }
+  else
+    r.info.failure = unwritten.back().error;  // "PATH: not written: ..."
   return r;
 }
 
@@ -94,14 +105,25 @@ void judge_failed_render(ComparisonRecord& rec, const Rendered& e, const Rendere
 
 void write_comparison_images(ComparisonRecord& rec, const PlannedComparison& p,
                              const Image& expected, const CompareResult& result,
-                             const fs::path& out_dir, const std::string& case_name) {
+                             const fs::path& out_dir, const std::string& case_name,
+                             std::vector<UnwrittenFile>& unwritten) {
   const std::string stem = file_stem(p.expected) + "--" + file_stem(p.actual);
   const fs::path heat = fs::path("images") / case_name / (stem + ".heat.png");
   const fs::path mask = fs::path("images") / case_name / (stem + ".mask.png");
-  write_png((out_dir / heat).string(), heatmap(expected, result));
-  write_mask_png((out_dir / mask).string(), result.width, result.height, result.error_mask);
-  rec.heatmap = heat.generic_string();
-  rec.error_mask = mask.generic_string();
+  const auto write_heat = [&](const std::string& path) {
+    write_png(path, heatmap(expected, result));
+  };
+  const auto write_mask = [&](const std::string& path) {
+    write_mask_png(path, result.width, result.height, result.error_mask);
+  };
+  if (save_image(out_dir / heat, write_heat, unwritten))
+    rec.heatmap = heat.generic_string();
+  else
+    rec.message += "; " + unwritten.back().error;
+  if (save_image(out_dir / mask, write_mask, unwritten))
+    rec.error_mask = mask.generic_string();
+  else
+    rec.message += "; " + unwritten.back().error;
 }
 
 // Known deviations turn a failure into expected-fail and a pass into unexpected-pass.
@@ -126,7 +148,8 @@ std::array<std::uint8_t, 4> clear_rgba8(const Scene& scene) {
 }
 
 void judge_images(ComparisonRecord& rec, const PlannedComparison& p, const Image& expected,
-                  const Image& actual, const fs::path& out_dir, const LoadedCase& loaded) {
+                  const Image& actual, const fs::path& out_dir, const LoadedCase& loaded,
+                  std::vector<UnwrittenFile>& unwritten) {
   const std::string& case_name = loaded.name;
   const auto start = std::chrono::steady_clock::now();
   const CompareResult result = compare(expected, actual, p.tolerance);
@@ -145,15 +168,12 @@ void judge_images(ComparisonRecord& rec, const PlannedComparison& p, const Image
       count_coverage_mismatch(expected, actual, clear_rgba8(loaded.scene));
   rec.status = result.verdict == Verdict::fail ? Status::fail : Status::pass;
   rec.message = stats_text(result.stats, p.tolerance);
-  try {
-    write_comparison_images(rec, p, expected, result, out_dir, case_name);
-  } catch (const std::exception& e) {
-    rec.message += std::string("; heatmap not written: ") + e.what();
-  }
+  write_comparison_images(rec, p, expected, result, out_dir, case_name, unwritten);
 }
 
 ComparisonRecord judge(const PlannedCase& planned, const PlannedComparison& p,
-                       const std::map<RenderVariant, Rendered>& renders, const fs::path& out_dir) {
+                       const std::map<RenderVariant, Rendered>& renders, const fs::path& out_dir,
+                       std::vector<UnwrittenFile>& unwritten) {
   ComparisonRecord rec;
   rec.case_info = case_info_of(planned.loaded);
   rec.tolerance = p.tolerance;
@@ -175,21 +195,21 @@ ComparisonRecord judge(const PlannedCase& planned, const PlannedComparison& p,
   if (e.result.failure || a.result.failure)
     judge_failed_render(rec, e, a);
   else
-    judge_images(rec, p, *e.result.image, *a.result.image, out_dir, planned.loaded);
+    judge_images(rec, p, *e.result.image, *a.result.image, out_dir, planned.loaded, unwritten);
   apply_deviation(rec);
   return rec;
 }
 
 }  // namespace
 
-std::vector<ComparisonRecord> run_case(const PlannedCase& planned, const std::string& out_dir) {
+CaseResult run_case(const PlannedCase& planned, const std::string& out_dir) {
+  CaseResult out;
   std::map<RenderVariant, Rendered> renders;
   for (const RenderVariant& v : planned.renders())
-    renders.emplace(v, render_and_save(planned.loaded, v, out_dir));
-  std::vector<ComparisonRecord> records;
+    renders.emplace(v, render_and_save(planned.loaded, v, out_dir, out.unwritten));
   for (const PlannedComparison& p : planned.comparisons)
-    records.push_back(judge(planned, p, renders, out_dir));
-  return records;
+    out.records.push_back(judge(planned, p, renders, out_dir, out.unwritten));
+  return out;
 }
 
 }  // namespace glc

@@ -1,6 +1,7 @@
 // One planned case from renders to records: each variant rendered once, its PNG written, every
 // comparison judged, heatmaps and error masks written beside the images. Thread-safe: cases
-// run in parallel, each writing only under its own images/<case>/ folder.
+// run in parallel, each writing only under its own images/<case>/ folder. An image that cannot
+// be written is listed in the result, and its record says so.
 #pragma once
 
 #include <string>
@@ -12,7 +13,11 @@
 
 namespace glc {
 
-// Image paths in the records are relative to out_dir.
-std::vector<ComparisonRecord> run_case(const PlannedCase& planned, const std::string& out_dir);
+struct CaseResult {
+  std::vector<ComparisonRecord> records;  // image paths relative to out_dir
+  std::vector<UnwrittenFile> unwritten;   // images that could not be written
+};
+
+CaseResult run_case(const PlannedCase& planned, const std::string& out_dir);
 
 }  // namespace glc

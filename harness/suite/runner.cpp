@@ -4,12 +4,9 @@
 #include <atomic>
 #include <filesystem>
 #include <mutex>
+#include <set>
 #include <thread>
 
-#include "harness/report/atomic_file.h"
-#include "harness/report/html_report.h"
-#include "harness/report/json_report.h"
-#include "harness/report/junit_report.h"
 #include "harness/report/progress.h"
 #include "harness/suite/case_runner.h"
 #include "harness/text/utc_time.h"
@@ -38,8 +35,10 @@ class Collector {
     publish();  // an empty, incomplete report exists from the start
   }
 
-  void add(std::size_t index, std::vector<ComparisonRecord> records) {
+  void add(std::size_t index, CaseResult result) {
     std::lock_guard<std::mutex> lock(mutex_);
+    std::vector<ComparisonRecord>& records = result.records;
+    for (const UnwrittenFile& f : result.unwritten) note_unwritten(f);
     for (const ComparisonRecord& r : records)
       if (fails_run(r.status))
         progress_.note(std::string(status_name(r.status)) + ": " + r.case_info.name + ": " +
@@ -55,10 +54,14 @@ class Collector {
   RunReport finish() {
     std::lock_guard<std::mutex> lock(mutex_);
     progress_.finish();
-    report_.complete = true;
+    report_.complete = report_.cases_done == report_.cases_total;
     publish();
     return report_;
   }
+
+  // Once a file of the report could not be written, no case is started: a full disk would
+  // refuse every later file too.
+  bool stopped() const { return stopped_; }
 
  private:
   void publish() {
@@ -66,11 +69,33 @@ class Collector {
     report_.records.clear();
     for (const auto& records : per_case_)
       report_.records.insert(report_.records.end(), records.begin(), records.end());
-    try {
-      write_reports(report_, options_.junit);
-    } catch (const std::exception& e) {
-      progress_.note(std::string("glconform run: report not written: ") + e.what());
+    std::set<std::string> failed;
+    for (const UnwrittenFile& f : try_write_reports(report_, options_.junit)) {
+      failed.insert(f.path);
+      note_unwritten(f);
+      // What this run has not replaced is an earlier run's report: it must not pass for this one.
+      std::error_code ignored;
+      if (!written_.count(f.path)) std::filesystem::remove(f.path, ignored);
     }
+    for (const std::string& path : report_paths())
+      if (!failed.count(path)) written_.insert(path);
+  }
+
+  std::vector<std::string> report_paths() const {
+    const std::filesystem::path dir(options_.out_dir);
+    std::vector<std::string> paths = {(dir / "results.json").string(),
+                                      (dir / "report.html").string()};
+    if (!options_.junit.empty()) paths.push_back(options_.junit);
+    return paths;
+  }
+
+  // Each file once in the report and on the progress stream, the first with why the run stops.
+  void note_unwritten(const UnwrittenFile& f) {
+    if (!unwritten_paths_.insert(f.path).second) return;
+    report_.unwritten.push_back(f);
+    progress_.note("glconform run: " + f.error +
+                   (stopped_ ? "" : "; the run stops after the cases in flight"));
+    stopped_ = true;
   }
 
   const RunnerOptions& options_;
@@ -78,6 +103,9 @@ class Collector {
   std::vector<std::vector<ComparisonRecord>> per_case_;
   Progress progress_;
   RunReport report_;
+  std::atomic<bool> stopped_{false};
+  std::set<std::string> unwritten_paths_;
+  std::set<std::string> written_;  // report files this run has written at least once
 };
 
 }  // namespace
@@ -86,7 +114,7 @@ RunReport run_suite(const std::vector<PlannedCase>& plan, const RunnerOptions& o
   Collector collector(plan, options);
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
-    for (std::size_t i = next++; i < plan.size(); i = next++)
+    for (std::size_t i = next++; i < plan.size() && !collector.stopped(); i = next++)
       collector.add(i, run_case(plan[i], options.out_dir));
   };
   const int threads = std::max(1, std::min<int>(options.jobs, static_cast<int>(plan.size())));
@@ -95,6 +123,11 @@ RunReport run_suite(const std::vector<PlannedCase>& plan, const RunnerOptions& o
   worker();
   pool.clear();  // joins
   return collector.finish();
+}
+
+int run_exit_code(const RunReport& report) {
+  if (!report.unwritten.empty()) return kReportNotWrittenExit;
+  return report.any_run_failure() ? kRunFailExit : kRunPassExit;
 }
 
 }  // namespace glc

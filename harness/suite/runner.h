@@ -1,6 +1,9 @@
 // Runs a plan: -j N cases at a time, a progress line, and the reports (results.json,
 // report.html, JUnit) rewritten atomically after every case, so an interrupted run leaves a
-// valid partial report (marked incomplete).
+// valid partial report (marked incomplete). A file of the report that cannot be written (a
+// report file or an image: a full disk) is named with its error on the progress stream, and
+// the run stops after the cases in flight; a report file this run never wrote is removed rather
+// than left from an earlier run.
 #pragma once
 
 #include <cstdio>
@@ -23,5 +26,13 @@ struct RunnerOptions {
 };
 
 RunReport run_suite(const std::vector<PlannedCase>& plan, const RunnerOptions& options);
+
+// The exit codes of `glconform run` (docs/architecture.md "Command line"), bad input (2) aside.
+constexpr int kRunPassExit = 0;
+constexpr int kRunFailExit = 1;           // a fail, timeout, crash or unexpected pass
+constexpr int kReportNotWrittenExit = 4;  // a file of the report could not be written
+
+// kReportNotWrittenExit when report.unwritten lists a file, whatever the comparisons did.
+int run_exit_code(const RunReport& report);
 
 }  // namespace glc
