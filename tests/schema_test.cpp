@@ -39,16 +39,36 @@ std::vector<fs::path> files_under(const fs::path& dir, const std::string& extens
 
 // Errors the loader finds that JSON Schema cannot express: YAML itself (syntax, duplicate keys,
 // a second document), NaN and infinities (numbers to a schema validator), relations between
-// values, what a backend can render, and the file's encoding (a Latin-1 byte).
-const std::set<std::string> kUnparseable = {"yaml_unclosed_flow_list", "yaml_tab_indentation",
-                                            "yaml_bad_indentation", "second_document",
-                                            "binary_garbage"};
-const std::set<std::string> kBeyondSchema = {
-    "duplicate_top_key",     "duplicate_material_key", "light_listed_twice",
-    "look_at_eye_is_center", "look_at_up_parallel",    "ortho_left_equals_right",
-    "rotate_zero_axis",      "primitive_with_mesh",    "reflection_compared_with_osmesa",
-    "nan_diffuse",           "infinite_position",      "duplicate_key_in_flow_mapping",
-    "latin1_description"};
+// values, what a backend can render, and the file's text (a Latin-1 byte, a raw control character).
+const std::set<std::string> kUnparseable = {
+    "yaml_unclosed_flow_list", "yaml_tab_indentation",  "yaml_bad_indentation", "second_document",
+    "binary_garbage",          "limit_nesting_700",     "long_scalar_key",      "yaml_bad_alias",
+    "yaml_tab_in_flow_indent", "yaml_unclosed_flow_map"};
+const std::set<std::string> kBeyondSchema = {"duplicate_top_key",
+                                             "duplicate_material_key",
+                                             "light_listed_twice",
+                                             "look_at_eye_is_center",
+                                             "look_at_up_parallel",
+                                             "ortho_left_equals_right",
+                                             "rotate_zero_axis",
+                                             "primitive_with_mesh",
+                                             "reflection_compared_with_osmesa",
+                                             "nan_diffuse",
+                                             "infinite_position",
+                                             "duplicate_key_in_flow_mapping",
+                                             "latin1_description",
+                                             "nan_vertex",
+                                             "negative_inf_clear",
+                                             "nul_byte",
+                                             "ortho_near_equals_far",
+                                             "perspective_far_equals_near",
+                                             "utf8_continuation_alone",
+                                             "utf8_overlong",
+                                             "utf8_past_unicode",
+                                             "utf8_surrogate",
+                                             "utf8_truncated",
+                                             "yaml_document_end_then_more",
+                                             "yaml_duplicate_in_vertex"};
 
 }  // namespace
 
@@ -80,6 +100,11 @@ TEST_CASE("the schema rejects every bad case whose mistake a schema can express"
     INFO(path.string());
     const bool schema_rejects =
         glc::schema_violation(YAML::LoadFile(path.string()), schema).has_value();
+    // The work limits (cases/README.md "Limits") count what the whole case expands to, which a
+    // schema cannot; the float range holds for every number, and the loader states it once
+    // rather than the schema on each number. The schema may still reject such a case for
+    // another of its mistakes.
+    if (name.starts_with("limit_") || name.starts_with("float_overflow_")) continue;
     CHECK(schema_rejects == (kBeyondSchema.count(name) == 0));
     rejected += schema_rejects;
   }

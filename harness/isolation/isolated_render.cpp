@@ -120,6 +120,9 @@ std::string default_worker_program() {
   if (!ec) {
     const fs::path worker = self.parent_path() / "glconform-worker";
     if (fs::exists(worker, ec)) return worker.string();
+    // glconform itself answers `worker`; any other program (a test) uses the build's worker.
+    if (self.filename() != "glconform" && fs::exists(GLC_BUILT_WORKER, ec))
+      return GLC_BUILT_WORKER;
   }
   return "/proc/self/exe";
 }

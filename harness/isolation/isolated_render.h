@@ -28,7 +28,8 @@ struct IsolationOptions {
   long address_space_mib = 4096;  // the child's RLIMIT_AS
   std::optional<int> egl_device;  // egl only: render on EGL device N
   // The child program: empty means glconform-worker beside this executable (which starts
-  // without OpenImageIO), else this executable itself. Tests pass their own.
+  // without OpenImageIO), else this executable itself when it is glconform, else the worker
+  // this build made (a test program). Tests may pass their own.
   std::string program;
 };
 
