@@ -293,6 +293,25 @@ Spec draw() {
   return s;
 }
 
+// expect.probes: values derived by hand, checked on every backend the case renders.
+Spec probes() {
+  const auto channel = integer("", between(0, 255));
+  const auto coordinate = integer("", at_least(0));
+  Spec probe =
+      object("one probe: a colour derived from the spec at a pixel or over a rectangle",
+             {opt("at", numbers("window pixel [x, y] (y up)", 2, 2, coordinate)),
+              opt("region", numbers("window pixels [x0, y0, x1, y1], both corners included (y up)",
+                                    4, 4, coordinate)),
+              opt("rgba", numbers("expected [r, g, b, a], 0..255", 4, 4, channel)),
+              opt("rgb", numbers("expected [r, g, b], 0..255; alpha not checked", 3, 3, channel)),
+              opt("tolerance", integer("per-channel LSB; default 1", between(0, 255))),
+              req("why", text("the one-line derivation from the spec, e.g. "
+                              "\"0.04 + 0.6 * 1 = 0.64 -> 163\""))});
+  probe.exactly_one_of = {"at", "region"};
+  return list_of("pixels whose colour is derived by hand from the spec (like piglit's probes)",
+                 probe, 1);
+}
+
 Spec expect() {
   return object(
       "what must agree with what; default: every backend that applies",
@@ -314,7 +333,8 @@ Spec expect() {
        opt("require",
            list_of("capabilities a backend must have to be compared, e.g. glsl-120; a "
                    "comparison with a backend that lacks one is reported as not supported",
-                   capability("a backend capability")))});
+                   capability("a backend capability"))),
+       opt("probes", probes())});
 }
 
 Spec build_case_spec() {

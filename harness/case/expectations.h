@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "scene/pixel_probe.h"
+
 namespace glc {
 
 struct Comparison {
@@ -30,6 +32,8 @@ struct Expectations {
   // (they use the half vector, spec 2.14.1): only reference backends, and user shaders
   // (glsl:VERT,FRAG) written for that model, can render the case; compare only those.
   bool reference_only = false;
+  // expect.probes: checked on every image the case's comparisons render (compare/probes.h).
+  std::vector<PixelProbe> probes;
 };
 
 }  // namespace glc

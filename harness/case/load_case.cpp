@@ -117,7 +117,8 @@ LoadedCase load_case(const std::string& path, const std::string& cases_root,
   c.scene = build_scene(root, path, c.warnings);
   round_to_gl_floats(c.scene);
   c.scene.name = c.name;
-  c.expect = build_expectations(root["expect"], any_reflection_specular(c.scene), path, backends);
+  c.expect = build_expectations(root["expect"], any_reflection_specular(c.scene), path, backends,
+                                c.scene.width, c.scene.height);
   return c;
 }
 

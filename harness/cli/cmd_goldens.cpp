@@ -91,7 +91,24 @@ const char* state_word(GoldenState s) {
   return "?";
 }
 
+// A render that fails a probe of its case: its golden, however it matches, is no evidence.
+int report_probes(const std::vector<GoldenCheck>& checks) {
+  int failing = 0;
+  for (const GoldenCheck& c : checks) {
+    if (c.failing_probes.empty()) continue;
+    ++failing;
+    for (const std::string& p : c.failing_probes)
+      std::printf("PROBE FAILS %s (%s, case %s): %s\n", c.target.path.c_str(),
+                  c.target.backend.c_str(), c.target.case_name.c_str(), p.c_str());
+  }
+  if (failing)
+    std::printf("%d renders fail a probe of their case: the reference or the probe is wrong\n",
+                failing);
+  return failing;
+}
+
 int report_check(const std::vector<GoldenCheck>& checks) {
+  const int probe_failures = report_probes(checks);
   int bad = 0;
   for (const GoldenCheck& c : checks) {
     if (c.state == GoldenState::same) continue;
@@ -101,21 +118,23 @@ int report_check(const std::vector<GoldenCheck>& checks) {
   }
   std::printf("%zu goldens: %zu match exactly, %d do not%s\n", checks.size(), checks.size() - bad,
               bad, bad ? "; after review, `glconform goldens --update` rewrites them" : "");
-  return bad ? 1 : 0;
+  return bad || probe_failures ? 1 : 0;
 }
 
 int update(const std::vector<GoldenCheck>& checks) {
+  const int probe_failures = report_probes(checks);
   int changed = 0;
   for (const GoldenCheck& c : checks) {
-    if (c.state == GoldenState::same) continue;
+    if (c.state == GoldenState::same || !c.failing_probes.empty()) continue;
     std::filesystem::create_directories(std::filesystem::path(c.target.path).parent_path());
     write_png(c.target.path, c.rendered);
     ++changed;
     std::printf("%s %s (%s)\n", c.state == GoldenState::missing ? "new" : "updated",
                 c.target.path.c_str(), c.detail.c_str());
   }
-  std::printf("%d goldens written, %zu unchanged\n", changed, checks.size() - changed);
-  return 0;
+  std::printf("%d goldens written, %zu unchanged%s\n", changed, checks.size() - changed,
+              probe_failures ? " (none whose render fails a probe)" : "");
+  return probe_failures ? 1 : 0;
 }
 
 }  // namespace

@@ -18,7 +18,7 @@ table.summary th:first-child, table.summary td:first-child, table.summary td.wor
 .row { background: #fff; border: 1px solid #ddd; border-left: 6px solid #999; border-radius: 6px; padding: 10px 14px; margin: 10px 0; }
 .row.pass { border-left-color: #2e9e44; }
 .row.expected-fail { border-left-color: #8e6bbf; }
-.row.unexpected-pass, .row.fail { border-left-color: #d62828; }
+.row.unexpected-pass, .row.fail, .row.probe-fail { border-left-color: #d62828; }
 .row.timeout, .row.crash { border-left-color: #7a0000; }
 .row.not-supported, .row.skip { border-left-color: #bbb; }
 .badge { display: inline-block; min-width: 110px; font-weight: 700; text-transform: uppercase; font-size: 12px; }

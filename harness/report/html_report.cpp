@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <map>
 
+#include "harness/report/coverage.h"
 #include "harness/report/html_assets.h"
 #include "harness/report/stats_text.h"
 #include "harness/report/url_path.h"
@@ -131,6 +132,17 @@ std::string summary_html(const RunReport& report) {
   return out + "</table>";
 }
 
+std::string coverage_html(const RunReport& report) {
+  std::string out =
+      "<table class=\"summary coverage\"><tr><th>feature</th><th>cases</th><th>with hand-derived "
+      "probes</th><th>probes</th></tr>";
+  for (const CoverageRow& row : coverage_rows(report))
+    out += "<tr><td>" + esc(row.feature) + "</td><td>" + std::to_string(row.cases) + "</td><td>" +
+           std::to_string(row.probed_cases) + "</td><td>" + std::to_string(row.probes) +
+           "</td></tr>";
+  return out + "</table>";
+}
+
 }  // namespace
 
 std::vector<const ComparisonRecord*> failures_first(const RunReport& report) {
@@ -162,7 +174,7 @@ std::string report_html(const RunReport& report) {
          esc(report.command) +
          "</code><br>Pixel positions are GL window coordinates: x right, y up from the bottom "
          "row.</div>";
-  out += banner(report) + summary_html(report);
+  out += banner(report) + summary_html(report) + coverage_html(report);
   out +=
       "<div class=\"filters\"><button data-only=\"failing\">failures only</button><button "
       "data-only=\"all\">all</button></div>\n";

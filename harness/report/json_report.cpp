@@ -2,6 +2,7 @@
 
 #include <map>
 
+#include "harness/report/coverage.h"
 #include "harness/report/stats_text.h"
 #include "harness/text/json.h"
 
@@ -58,6 +59,38 @@ Json stats_json(const CompareStats& s) {
   return j;
 }
 
+Json probes_json(const std::vector<ProbeRecord>& probes) {
+  Json list = Json::array();
+  for (const ProbeRecord& p : probes) {
+    const auto numbers = [](std::initializer_list<int> values) {
+      Json a = Json::array();
+      for (const int v : values) a.push(Json::number(v));
+      return a;
+    };
+    const std::array<int, 4>& e = p.probe.rgba;
+    const std::array<int, 4>& o = p.outcome.observed;
+    Json j = Json::object();
+    j.set("variant", Json::string(p.variant));
+    j.set("region", numbers({p.probe.x0, p.probe.y0, p.probe.x1, p.probe.y1}));
+    j.set("expected",
+          p.probe.check_alpha ? numbers({e[0], e[1], e[2], e[3]}) : numbers({e[0], e[1], e[2]}));
+    j.set("tolerance", Json::number(p.probe.tolerance));
+    j.set("why", Json::string(p.probe.why));
+    j.set("case_line", Json::number(p.probe.line));
+    j.set("passed", Json::boolean(p.outcome.passed));
+    if (p.outcome.outside) {
+      j.set("observed", Json::null());
+    } else {
+      j.set("observed",
+            p.probe.check_alpha ? numbers({o[0], o[1], o[2], o[3]}) : numbers({o[0], o[1], o[2]}));
+      j.set("at", numbers({p.outcome.x, p.outcome.y}));
+      j.set("difference", Json::number(p.outcome.difference));
+    }
+    list.push(std::move(j));
+  }
+  return list;
+}
+
 Json record_json(const ComparisonRecord& r) {
   const CaseInfo& c = r.case_info;
   Json j = Json::object();
@@ -76,6 +109,7 @@ Json record_json(const ComparisonRecord& r) {
   j.set("compare_seconds", Json::number(r.compare_seconds));
   j.set("heatmap", text_or_null(r.heatmap));
   j.set("error_mask", text_or_null(r.error_mask));
+  j.set("probes", probes_json(r.probes));
   Json deviation = Json::null();
   if (!r.deviation_reason.empty()) {
     deviation = Json::object();
@@ -107,6 +141,16 @@ std::string results_json(const RunReport& report) {
   j.set("cases_total", Json::number(report.cases_total));
   j.set("cases_done", Json::number(report.cases_done));
   j.set("counts", counts_json(report));
+  Json coverage = Json::array();
+  for (const CoverageRow& row : coverage_rows(report)) {
+    Json r = Json::object();
+    r.set("feature", Json::string(row.feature));
+    r.set("cases", Json::number(row.cases));
+    r.set("probed_cases", Json::number(row.probed_cases));
+    r.set("probes", Json::number(row.probes));
+    coverage.push(std::move(r));
+  }
+  j.set("coverage", std::move(coverage));
   Json results = Json::array();
   for (const ComparisonRecord& r : report.records) results.push(record_json(r));
   j.set("results", std::move(results));

@@ -21,6 +21,7 @@ void Tally::add(const ComparisonRecord& r) {
   seconds += r.expected.seconds + r.actual.seconds + r.compare_seconds;
   switch (r.status) {
     case Status::fail:
+    case Status::probe_fail:
     case Status::unexpected_pass:
       ++failures;
       break;
@@ -59,6 +60,7 @@ std::string outcome(const ComparisonRecord& r) {
       return element("failure", "unexpected pass of a known deviation: " + r.deviation_reason,
                      r.message);
     case Status::fail:
+    case Status::probe_fail:
       return element("failure", r.message, r.message);
     case Status::timeout:
     case Status::crash:

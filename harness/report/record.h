@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "harness/compare/compare.h"
+#include "harness/compare/probes.h"
 #include "harness/report/status.h"
 
 namespace glc {
@@ -17,6 +18,7 @@ struct CaseInfo {
   std::string description;
   std::vector<std::string> tags;      // folder name first
   std::vector<std::string> features;  // feature_labels() of the Scene
+  int probes = 0;                     // hand-derived probes the case carries (expect.probes)
   std::string folder() const;         // the part of name before the last '/', or "cases"
 };
 
@@ -28,6 +30,17 @@ struct RenderInfo {
   double seconds = 0;
   std::string image;    // PNG path relative to the report directory; empty without an image
   std::string failure;  // why no image was produced
+};
+
+// One of the case's hand-derived probes (expect.probes) checked on one side's image.
+struct ProbeRecord {
+  std::string variant;  // the side's variant label
+  PixelProbe probe;
+  ProbeOutcome outcome;
+
+  // piglit's wording on one line: "probe at (96, 64) on osmesa: expected (255, 163, 61),
+  // observed (255, 160, 61), 3 LSB over a tolerance of 1; why: 0.04 + 0.6 = 0.64 -> 163".
+  std::string text() const;
 };
 
 struct ComparisonRecord {
@@ -44,6 +57,7 @@ struct ComparisonRecord {
   std::string error_mask;
   std::string deviation_reason;  // set when the case records a known deviation for `actual`
   std::string deviation_evidence;
+  std::vector<ProbeRecord> probes;  // every probe on each side that has an image
 
   std::string pair() const { return expected.variant + " vs " + actual.variant; }
 };

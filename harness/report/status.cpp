@@ -12,6 +12,8 @@ const char* status_name(Status s) {
       return "unexpected-pass";
     case Status::fail:
       return "fail";
+    case Status::probe_fail:
+      return "probe-fail";
     case Status::timeout:
       return "timeout";
     case Status::crash:
@@ -38,10 +40,12 @@ int severity(Status s) {
       return 2;
     case Status::fail:
       return 3;
-    case Status::timeout:
+    case Status::probe_fail:  // the image is wrong where the spec fixes its value
       return 4;
-    case Status::crash:
+    case Status::timeout:
       return 5;
+    case Status::crash:
+      return 6;
   }
   return 0;
 }

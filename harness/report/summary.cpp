@@ -1,5 +1,7 @@
 #include "harness/report/summary.h"
 
+#include <iterator>
+
 #include <cstdio>
 #include <map>
 
@@ -29,8 +31,9 @@ std::string summary_table(const RunReport& report) {
       row.worst = &r;
     width = std::max(width, r.pair().size());
   }
-  static const char* const kHeads[] = {"pass",    "xfail", "xpass", "fail",
+  static const char* const kHeads[] = {"pass",    "xfail", "xpass", "fail", "probe",
                                        "timeout", "crash", "n/s",   "skip"};
+  static_assert(std::size(kHeads) == std::size(kAllStatuses), "a heading per status");
   std::string out;
   char buf[512];
   std::snprintf(buf, sizeof buf, "%-*s", static_cast<int>(width), "backend pair");

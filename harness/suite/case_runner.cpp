@@ -8,6 +8,7 @@
 #include <map>
 
 #include "harness/compare/heatmap.h"
+#include "harness/compare/probes.h"
 #include "harness/image/png_io.h"
 #include "harness/isolation/render_case.h"
 #include "harness/report/feature_labels.h"
@@ -126,10 +127,40 @@ void write_comparison_images(ComparisonRecord& rec, const PlannedComparison& p,
     rec.message += "; " + unwritten.back().error;
 }
 
-// Known deviations turn a failure into expected-fail and a pass into unexpected-pass.
-void apply_deviation(ComparisonRecord& rec) {
+// The case's hand-derived probes on each side that has an image. A failing probe makes the
+// comparison a probe-fail whatever the images' agreement: a golden or an agreeing backend never
+// hides a pixel the spec fixes. Returns whether only the actual side failed one.
+bool judge_probes(ComparisonRecord& rec, const std::vector<PixelProbe>& probes, const Rendered& e,
+                  const Rendered& a) {
+  std::string first_failure;
+  bool expected_side_failed = false;
+  int failed = 0;
+  for (const Rendered* side : {&e, &a}) {
+    if (side->result.failure || !side->result.image) continue;
+    for (const PixelProbe& p : probes) {
+      ProbeRecord r{side->info.variant, p, check_probe(*side->result.image, p)};
+      if (!r.outcome.passed) {
+        if (failed++ == 0) first_failure = r.text();
+        expected_side_failed = expected_side_failed || side == &e;
+      }
+      rec.probes.push_back(std::move(r));
+    }
+  }
+  if (failed == 0) return false;
+  if (rec.status == Status::pass || rec.status == Status::fail) rec.status = Status::probe_fail;
+  const std::string more =
+      failed > 1 ? " (and " + std::to_string(failed - 1) + " more failing probes)" : "";
+  rec.message = first_failure + more + (rec.message.empty() ? "" : "; " + rec.message);
+  return !expected_side_failed;
+}
+
+// Known deviations turn a failure into expected-fail and a pass into unexpected-pass. A probe
+// failing on the expected side (the reference) is never excused by the actual side's deviation.
+void apply_deviation(ComparisonRecord& rec, bool probes_fail_on_actual_only) {
   if (rec.deviation_reason.empty()) return;
-  if (rec.status == Status::fail) {
+  if (rec.status == Status::probe_fail && probes_fail_on_actual_only) {
+    rec.status = Status::expected_fail;
+  } else if (rec.status == Status::fail) {
     rec.status = Status::expected_fail;  // the reason travels in deviation_reason, shown apart
   } else if (rec.status == Status::pass) {
     rec.status = Status::unexpected_pass;
@@ -196,7 +227,8 @@ ComparisonRecord judge(const PlannedCase& planned, const PlannedComparison& p,
     judge_failed_render(rec, e, a);
   else
     judge_images(rec, p, *e.result.image, *a.result.image, out_dir, planned.loaded, unwritten);
-  apply_deviation(rec);
+  const bool actual_only = judge_probes(rec, planned.loaded.expect.probes, e, a);
+  apply_deviation(rec, actual_only);
   return rec;
 }
 

@@ -3,7 +3,9 @@
 #include <filesystem>
 
 #include "harness/backends/catalog.h"
+#include "harness/compare/probes.h"
 #include "harness/image/png_io.h"
+#include "harness/report/record.h"
 #include "harness/report/stats_text.h"
 
 namespace glc {
@@ -34,7 +36,11 @@ std::vector<GoldenTarget> golden_targets(const LoadedCase& loaded, const std::st
 }
 
 GoldenCheck check_golden(const LoadedCase& loaded, const GoldenTarget& target) {
-  GoldenCheck check{target, GoldenState::same, {}, render_reference(loaded, target.backend)};
+  GoldenCheck check{target, GoldenState::same, {}, render_reference(loaded, target.backend), {}};
+  for (const PixelProbe& p : loaded.expect.probes) {
+    const ProbeRecord r{target.backend, p, check_probe(check.rendered, p)};
+    if (!r.outcome.passed) check.failing_probes.push_back(r.text());
+  }
   if (!std::filesystem::exists(target.path)) {
     check.state = GoldenState::missing;
     check.detail = "no golden image";

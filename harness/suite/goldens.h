@@ -26,11 +26,15 @@ struct GoldenCheck {
   GoldenState state = GoldenState::same;
   std::string detail;  // what differs, or why the golden cannot be read
   Image rendered;      // what the golden should be
+  // The case's hand-derived probes (expect.probes) that the render fails, as ProbeRecord::text
+  // words them: a golden matching a wrong render must not pass, nor be written.
+  std::vector<std::string> failing_probes;
 };
 
 std::vector<GoldenTarget> golden_targets(const LoadedCase& loaded, const std::string& goldens_dir);
 
-// Renders the target and compares it with the file, every pixel exactly.
+// Renders the target, checks the case's probes on it, and compares it with the file, every pixel
+// exactly.
 GoldenCheck check_golden(const LoadedCase& loaded, const GoldenTarget& target);
 
 }  // namespace glc
