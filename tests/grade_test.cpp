@@ -1,7 +1,8 @@
 // glconform grade end to end on examples/grading/: the sample class graded against the Phong
 // rubric (a correct student, one using the reflection vector, one that does not compile, one
-// with an endless loop), a missing shader, CSV quoting, bad rubrics refused with FILE:LINE:COL
-// and nothing written, and a folder item's points split over its cases.
+// with an endless loop), a missing shader, CSV quoting, students named like the class files,
+// symbolic link loops and shaders linked out of their folder, bad rubrics refused with
+// FILE:LINE:COL and nothing written, and a folder item's points split over its cases.
 #include <map>
 #include <string>
 #include <vector>
@@ -17,6 +18,12 @@ namespace {
 
 const std::string kSource = GLC_SOURCE_DIR;
 const std::string kRubric = kSource + "/examples/grading/phong_rubric.yaml";
+
+const fs::path kCorrect = kSource + "/examples/grading/submissions/alice_correct";
+// One item the sample's correct student passes: a point for a student graded fully.
+const std::string kOneItemRubric =
+    "title: One item\nshaders: {vertex: phong.vert, fragment: phong.frag}\n"
+    "items:\n  - {case: basics/ambient_diffuse, expected: reference-phong, points: 1}\n";
 
 std::string in_quotes(const fs::path& p) {
   return "'" + p.string() + "'";
@@ -53,6 +60,20 @@ std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
   }
   if (rows.back().size() == 1 && rows.back()[0].empty()) rows.pop_back();
   return rows;
+}
+
+// A copy of the sample's correct student at `to`.
+void copy_correct(const fs::path& to) {
+  fs::create_directories(to);
+  fs::copy(kCorrect, to);
+}
+
+// Every file under `dir`, concatenated.
+std::string all_files_text(const fs::path& dir) {
+  std::string text;
+  for (const fs::directory_entry& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) text += read_text(e.path());
+  return text;
 }
 
 // Rows by student: column name -> value.
@@ -119,31 +140,29 @@ TEST_CASE("grade: the sample class gets its marks, one report per student and a 
   CHECK_THAT(dave.at("note"), Catch::Contains("no result after 5 s"));
 
   for (const std::string& student : order) {
-    CHECK(fs::exists(out / student / "report.html"));
-    CHECK(fs::exists(out / student / "results.json"));
+    CHECK(fs::exists(out / "students" / student / "report.html"));
+    CHECK(fs::exists(out / "students" / student / "results.json"));
     CHECK_THAT(read_text(out / "index.html"),
-               Catch::Contains("href=\"" + student + "/report.html\""));
+               Catch::Contains("href=\"students/" + student + "/report.html\""));
   }
-  CHECK(fs::exists(out / "bob_reflection/images/basics/specular_32/heat.png"));
-  CHECK(fs::exists(out / "alice_correct/images/basics/specular_32/expected.png"));
-  CHECK_THAT(read_text(out / "carol_syntax/report.html"), Catch::Contains("compile failed"));
+  CHECK(fs::exists(out / "students/bob_reflection/images/basics/specular_32/heat.png"));
+  CHECK(fs::exists(out / "students/alice_correct/images/basics/specular_32/expected.png"));
+  CHECK_THAT(read_text(out / "students/carol_syntax/report.html"),
+             Catch::Contains("compile failed"));
   // The score heads the student's page (not only the command line shown under it).
-  CHECK_THAT(read_text(out / "alice_correct/report.html"),
+  CHECK_THAT(read_text(out / "students/alice_correct/report.html"),
              Catch::Contains("<h2>Assignment 3: per-fragment Phong shading, student "
                              "alice_correct: 10 of 10 points"));
-  CHECK_THAT(read_text(out / "bob_reflection/report.html"), Catch::Contains("0 of 3 points"));
+  CHECK_THAT(read_text(out / "students/bob_reflection/report.html"),
+             Catch::Contains("0 of 3 points"));
 }
 
 TEST_CASE("grade: a missing shader is that student's result and odd ids stay whole in the CSV") {
   const fs::path dir = fresh_dir("grade_missing");
-  const fs::path correct = kSource + "/examples/grading/submissions/alice_correct";
   fs::create_directories(dir / "class/erin");
-  fs::copy_file(correct / "phong.vert", dir / "class/erin/phong.vert");
-  fs::create_directories(dir / "class/smith, \"jo\"");
-  fs::copy(correct, dir / "class/smith, \"jo\"");
-  write_text(dir / "rubric.yaml",
-             "title: One item\nshaders: {vertex: phong.vert, fragment: phong.frag}\n"
-             "items:\n  - {case: basics/ambient_diffuse, expected: reference-phong, points: 1}\n");
+  fs::copy_file(kCorrect / "phong.vert", dir / "class/erin/phong.vert");
+  copy_correct(dir / "class/smith, \"jo\"");
+  write_text(dir / "rubric.yaml", kOneItemRubric);
   const CommandResult r =
       run_glconform(grade_args(dir / "class", dir / "rubric.yaml", dir / "out"));
   INFO(r.output);
@@ -154,9 +173,128 @@ TEST_CASE("grade: a missing shader is that student's result and odd ids stay who
   CHECK(rows.at("erin").at("note") == "missing phong.frag");
   CHECK(rows.at("erin").at("points") == "0");
   CHECK(rows.at("smith, \"jo\"").at("points") == "1");
-  CHECK(fs::exists(dir / "out/erin/report.html"));
+  CHECK(fs::exists(dir / "out/students/erin/report.html"));
   CHECK_THAT(read_text(dir / "out/index.html"),
-             Catch::Contains("href=\"smith%2C%20%22jo%22/report.html\""));
+             Catch::Contains("href=\"students/smith%2C%20%22jo%22/report.html\""));
+}
+
+TEST_CASE("grade: students named class.csv and index.html get reports apart from the class files") {
+  const fs::path dir = fresh_dir("grade_layout");
+  const std::vector<std::string> ids = {"class.csv", "index.html", "students"};
+  for (const std::string& id : ids) copy_correct(dir / "class" / id);
+  write_text(dir / "rubric.yaml", kOneItemRubric);
+  const CommandResult r =
+      run_glconform(grade_args(dir / "class", dir / "rubric.yaml", dir / "out"));
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  REQUIRE(fs::is_regular_file(dir / "out/class.csv"));
+  REQUIRE(fs::is_regular_file(dir / "out/index.html"));
+  const auto rows = csv_by_student(dir / "out/class.csv");
+  REQUIRE(rows.size() == 3);
+  const std::string index = read_text(dir / "out/index.html");
+  for (const std::string& id : ids) {
+    CHECK(rows.at(id).at("points") == "1");
+    CHECK(fs::is_regular_file(dir / "out/students" / id / "report.html"));
+    CHECK(fs::is_regular_file(dir / "out/students" / id / "results.json"));
+    CHECK_THAT(index, Catch::Contains("href=\"students/" + id + "/report.html\""));
+  }
+}
+
+TEST_CASE("grade: a symbolic link loop is that student's result and the others are graded") {
+  const fs::path dir = fresh_dir("grade_loop");
+  copy_correct(dir / "class/alice");
+  fs::create_symlink("loop", dir / "class/loop");  // the student's folder itself
+  fs::create_directories(dir / "class/cycle");
+  fs::copy_file(kCorrect / "phong.vert", dir / "class/cycle/phong.vert");
+  fs::create_symlink("a", dir / "class/cycle/phong.frag");  // phong.frag -> a -> b -> a
+  fs::create_symlink("b", dir / "class/cycle/a");
+  fs::create_symlink("a", dir / "class/cycle/b");
+  write_text(dir / "rubric.yaml", kOneItemRubric);
+  const CommandResult r =
+      run_glconform(grade_args(dir / "class", dir / "rubric.yaml", dir / "out"));
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.output, !Catch::Contains("Too many levels"));
+  const auto rows = csv_by_student(dir / "out/class.csv");
+  REQUIRE(rows.size() == 3);
+  CHECK(rows.at("alice").at("points") == "1");
+  CHECK(rows.at("alice").at("status") == "graded");
+  CHECK(rows.at("loop").at("status") == "missing");
+  CHECK(rows.at("loop").at("note") ==
+        (dir / "class/loop").string() + ": symbolic link loop, expected a folder");
+  CHECK(rows.at("cycle").at("status") == "missing");
+  CHECK(rows.at("cycle").at("note") == "phong.frag: symbolic link loop, expected a file");
+  CHECK_THAT(read_text(dir / "out/students/cycle/report.html"),
+             Catch::Contains("not rendered: phong.frag: symbolic link loop, expected a file"));
+  CHECK(fs::is_regular_file(dir / "out/students/loop/report.html"));
+
+  // The submissions folder itself a loop: bad input, nothing written.
+  fs::create_symlink("self", dir / "self");
+  const CommandResult self =
+      run_glconform(grade_args(dir / "self", dir / "rubric.yaml", dir / "o2"));
+  INFO(self.output);
+  CHECK(self.exit_code == 2);
+  CHECK_THAT(self.output, Catch::Contains((dir / "self").string() +
+                                          ": symbolic link loop, expected a readable folder "
+                                          "of submissions"));
+  CHECK(!fs::exists(dir / "o2"));
+
+  // A loop among a folder item's cases: the rubric's error at the item, nothing written.
+  fs::create_directories(dir / "mine");
+  fs::copy_file(kSource + "/cases/basics/ambient_diffuse.yaml", dir / "mine/ambient.yaml");
+  fs::create_symlink("loop.yaml", dir / "mine/loop.yaml");
+  write_text(dir / "folder_rubric.yaml",
+             "title: T\nshaders: {vertex: phong.vert, fragment: phong.frag}\n"
+             "items:\n  - {folder: mine, expected: reference-phong, points: 1}\n");
+  const CommandResult cases =
+      run_glconform(grade_args(dir / "class", dir / "folder_rubric.yaml", dir / "o3"));
+  INFO(cases.output);
+  CHECK(cases.exit_code == 2);
+  CHECK_THAT(cases.output,
+             Catch::Contains((dir / "folder_rubric.yaml").string() +
+                             ":4:14: folder 'mine': " + (dir / "mine/loop.yaml").string() +
+                             ": symbolic link loop, expected a case file or folder"));
+  CHECK(!fs::exists(dir / "o3"));
+}
+
+TEST_CASE("grade: a shader linked out of its submission folder is refused and never read") {
+  const fs::path dir = fresh_dir("grade_escape");
+  // Were it read, the compiler's error would quote the identifier in the note and the report.
+  const std::string secret = "glc_secret_7f3a";
+  write_text(dir / "secret.frag", "void main() { gl_FragColor = vec4(" + secret + "); }\n");
+  copy_correct(dir / "class/alice");
+  fs::create_directories(dir / "class/thief");
+  fs::copy_file(kCorrect / "phong.vert", dir / "class/thief/phong.vert");
+  fs::create_symlink(dir / "secret.frag", dir / "class/thief/phong.frag");
+  fs::create_directories(dir / "class/peeker");  // another student's file
+  fs::copy_file(kCorrect / "phong.frag", dir / "class/peeker/phong.frag");
+  fs::create_symlink("../alice/phong.vert", dir / "class/peeker/phong.vert");
+  fs::create_directories(dir / "class/inner");  // a link that stays inside is followed
+  fs::copy_file(kCorrect / "phong.vert", dir / "class/inner/phong.vert");
+  fs::create_directories(dir / "class/inner/src");
+  fs::copy_file(kCorrect / "phong.frag", dir / "class/inner/src/lit.frag");
+  fs::create_symlink("src/lit.frag", dir / "class/inner/phong.frag");
+  write_text(dir / "rubric.yaml", kOneItemRubric);
+  const CommandResult r =
+      run_glconform(grade_args(dir / "class", dir / "rubric.yaml", dir / "out"));
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  const auto rows = csv_by_student(dir / "out/class.csv");
+  REQUIRE(rows.size() == 4);
+  const std::string refused =
+      ": symbolic link out of the submission folder, expected a file "
+      "inside it";
+  CHECK(rows.at("thief").at("status") == "missing");
+  CHECK(rows.at("thief").at("note") == "phong.frag" + refused);
+  CHECK(rows.at("thief").at("points") == "0");
+  CHECK(rows.at("peeker").at("status") == "missing");
+  CHECK(rows.at("peeker").at("note") == "phong.vert" + refused);
+  CHECK(rows.at("inner").at("points") == "1");
+  CHECK(rows.at("alice").at("points") == "1");
+  CHECK_THAT(read_text(dir / "out/students/thief/report.html"),
+             Catch::Contains("phong.frag" + refused));
+  CHECK_THAT(r.output, !Catch::Contains(secret));
+  CHECK_THAT(all_files_text(dir / "out"), !Catch::Contains(secret));
 }
 
 TEST_CASE("grade: a bad rubric exits 2 with FILE:LINE:COL and writes nothing") {

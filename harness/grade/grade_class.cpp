@@ -8,7 +8,9 @@
 #include <stdexcept>
 #include <thread>
 
+#include "harness/grade/grade_layout.h"
 #include "harness/grade/grade_text.h"
+#include "harness/grade/submission_files.h"
 #include "harness/isolation/render_case.h"
 #include "harness/report/report_files.h"
 #include "harness/text/utc_time.h"
@@ -18,6 +20,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
+bool is_not_found(const std::error_code& ec) {
+  return ec == std::errc::no_such_file_or_directory || ec == std::errc::not_a_directory;
+}
+
+std::invalid_argument unreadable_submissions(const std::string& dir, const std::error_code& ec) {
+  return std::invalid_argument(dir + ": " + path_error_text(ec) +
+                               ", expected a readable folder of submissions");
+}
+
 bool same_folder(const fs::path& a, const fs::path& b) {
   std::error_code ec;
   return fs::exists(b, ec) && fs::equivalent(a, b, ec);
@@ -26,7 +37,7 @@ bool same_folder(const fs::path& a, const fs::path& b) {
 void write_student_report(const StudentGrade& g, const Rubric& rubric, const GradeOptions& options,
                           const std::string& started, double seconds) {
   RunReport report;
-  report.out_dir = (fs::path(options.out_dir) / g.student).string();
+  report.out_dir = student_folder(options.out_dir, g.student).string();
   report.headline = rubric.title + ", student " + g.student + ": " + points_text(g.points) +
                     " of " + points_text(g.max_points) + " points (" + percent_text(g.percent()) +
                     "%), " + grade_status_name(g.status);
@@ -41,10 +52,11 @@ void write_student_report(const StudentGrade& g, const Rubric& rubric, const Gra
 
 // A file the grader cannot write is the grader's failure, shown on that student's row.
 StudentGrade grade_or_error(const Rubric& rubric, const std::vector<RenderResult>& expected,
-                            const Submission& submission, const fs::path& dir,
+                            const Submission& submission, const std::string& out_dir,
                             const IsolationOptions& isolation) {
   try {
-    return grade_student(rubric, expected, submission, dir, isolation);
+    return grade_student(rubric, expected, submission, student_folder(out_dir, submission.student),
+                         isolation);
   } catch (const std::exception& e) {
     StudentGrade g;
     g.student = submission.student;
@@ -59,13 +71,30 @@ StudentGrade grade_or_error(const Rubric& rubric, const std::vector<RenderResult
 }  // namespace
 
 std::vector<Submission> find_submissions(const std::string& dir, const std::string& out_dir) {
-  if (!fs::is_directory(dir)) throw std::invalid_argument(dir + ": no such folder of submissions");
+  std::error_code ec;
+  const fs::file_status status = fs::status(dir, ec);
+  if (ec && !is_not_found(ec)) throw unreadable_submissions(dir, ec);
+  if (!fs::is_directory(status))
+    throw std::invalid_argument(dir + ": no such folder of submissions");
+  fs::directory_iterator it(dir, ec);
+  if (ec) throw unreadable_submissions(dir, ec);
   std::vector<Submission> found;
-  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
-    const std::string name = e.path().filename().string();
-    if (!e.is_directory() || name.starts_with(".") || same_folder(e.path(), out_dir)) continue;
-    found.push_back({name, e.path()});
+  for (; !ec && it != fs::directory_iterator(); it.increment(ec)) {
+    const fs::path path = it->path();
+    const std::string name = path.filename().string();
+    if (name.starts_with(".")) continue;
+    std::error_code entry_ec;
+    const fs::file_status entry = it->status(entry_ec);
+    // A link to nothing is skipped like a file; one that cannot be resolved (a loop) may be
+    // meant as a student's folder, so that student is listed with the reason.
+    if (entry_ec && !is_not_found(entry_ec)) {
+      found.push_back(
+          {name, path, path.string() + ": " + path_error_text(entry_ec) + ", expected a folder"});
+    } else if (fs::is_directory(entry) && !same_folder(path, out_dir)) {
+      found.push_back({name, path});
+    }
   }
+  if (ec) throw unreadable_submissions(dir, ec);
   if (found.empty())
     throw std::invalid_argument(dir + " holds no submission (one sub-folder per student)");
   std::sort(found.begin(), found.end(),
@@ -100,8 +129,7 @@ std::vector<StudentGrade> grade_class(const Rubric& rubric,
     for (std::size_t i = next++; i < submissions.size(); i = next++) {
       const std::string started = utc_now();
       const auto start = std::chrono::steady_clock::now();
-      const fs::path dir = fs::path(options.out_dir) / submissions[i].student;
-      StudentGrade g = grade_or_error(rubric, expected, submissions[i], dir, isolation);
+      StudentGrade g = grade_or_error(rubric, expected, submissions[i], options.out_dir, isolation);
       try {
         write_student_report(
             g, rubric, options, started,

@@ -24,16 +24,19 @@ struct GradeOptions {
 };
 
 // One per sub-folder of `dir` (its name is the student id), sorted by id; hidden folders and
-// the output folder, should it lie inside, are not submissions. Throws std::invalid_argument
-// when `dir` is not a folder or holds no submission.
+// the output folder, should it lie inside, are not submissions, nor are files and links to
+// nothing. An entry that cannot be resolved (a symbolic link loop) is a submission whose
+// `unreadable` says why. Throws std::invalid_argument when `dir` is not a readable folder or
+// holds no submission.
 std::vector<Submission> find_submissions(const std::string& dir, const std::string& out_dir);
 
 // rubric.items[i]'s expected image, rendered once for the whole class. Throws
 // std::runtime_error naming the item when one cannot be rendered: no student could pass it.
 std::vector<RenderResult> render_expected(const Rubric& rubric);
 
-// Grades every submission and writes OUT/<student>/report.html and results.json; one progress
-// line per student on `progress`. Results are in submission order.
+// Grades every submission and writes OUT/students/<student>/report.html and results.json
+// (grade_layout.h); one progress line per student on `progress`. Results are in submission
+// order.
 std::vector<StudentGrade> grade_class(const Rubric& rubric,
                                       const std::vector<RenderResult>& expected,
                                       const std::vector<Submission>& submissions,

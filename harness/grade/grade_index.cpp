@@ -1,8 +1,6 @@
 #include "harness/grade/grade_index.h"
 
-#include <cctype>
-#include <cstdio>
-
+#include "harness/grade/grade_layout.h"
 #include "harness/grade/grade_summary.h"
 #include "harness/grade/grade_text.h"
 #include "harness/text/escape.h"
@@ -39,7 +37,7 @@ std::string item_cell(const ItemGrade& item) {
 }
 
 std::string student_row(const StudentGrade& g) {
-  std::string out = "<tr><td><a href=\"" + esc(url_segment(g.student)) + "/report.html\">" +
+  std::string out = "<tr><td><a href=\"" + esc(student_report_href(g.student)) + "\">" +
                     esc(g.student) + "</a></td><td class=\"num\">" + points_text(g.points) +
                     "</td><td class=\"num\">" + points_text(g.max_points) +
                     "</td><td class=\"num\">" + percent_text(g.percent()) + "</td><td class=\"" +
@@ -49,20 +47,6 @@ std::string student_row(const StudentGrade& g) {
 }
 
 }  // namespace
-
-std::string url_segment(const std::string& text) {
-  std::string out;
-  for (const unsigned char c : text) {
-    if (std::isalnum(c) || c == '-' || c == '.' || c == '_' || c == '~') {
-      out += static_cast<char>(c);
-    } else {
-      char buf[4];
-      std::snprintf(buf, sizeof buf, "%%%02X", c);
-      out += buf;
-    }
-  }
-  return out;
-}
 
 std::string class_index_html(const Rubric& rubric, const std::vector<StudentGrade>& grades) {
   std::string out =

@@ -1,6 +1,6 @@
 // DIR/index.html: the class on one static page (no script, no network): the summary, then one
 // row per student with the score, the status and each item's pass or fail, linking the
-// student's report.html.
+// student's report.html under students/ (grade_layout.h).
 #pragma once
 
 #include <string>
@@ -12,8 +12,5 @@
 namespace glc {
 
 std::string class_index_html(const Rubric& rubric, const std::vector<StudentGrade>& grades);
-
-// A path segment percent-encoded for an href (RFC 3986 unreserved characters kept).
-std::string url_segment(const std::string& text);
 
 }  // namespace glc

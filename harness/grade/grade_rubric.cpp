@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <stdexcept>
 
 #include "harness/backends/backend.h"
 #include "harness/backends/catalog.h"
@@ -156,9 +157,14 @@ class ItemReader {
   std::vector<Found> folder(const YAML::Node& node) const {
     const std::optional<Found> dir = find(node.Scalar(), true);
     if (!dir) fail_at(file_, node, "folder '" + node.Scalar() + "' not found " + where());
+    std::vector<std::string> files;
+    try {
+      files = discover_case_files({dir->path.string()});
+    } catch (const std::invalid_argument& e) {
+      fail_at(file_, node, "folder '" + node.Scalar() + "': " + e.what());
+    }
     std::vector<Found> cases;
-    for (const std::string& f : discover_case_files({dir->path.string()}))
-      cases.push_back({dir->root, f});
+    for (const std::string& f : files) cases.push_back({dir->root, f});
     if (cases.empty()) fail_at(file_, node, "folder '" + node.Scalar() + "' holds no case");
     return cases;
   }

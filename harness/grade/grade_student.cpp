@@ -6,6 +6,7 @@
 
 #include "harness/compare/heatmap.h"
 #include "harness/grade/grade_text.h"
+#include "harness/grade/submission_files.h"
 #include "harness/image/png_io.h"
 #include "harness/isolation/child_process.h"
 #include "harness/report/case_info.h"
@@ -17,11 +18,21 @@ namespace {
 namespace fs = std::filesystem;
 using Kind = RenderFailure::Kind;
 
-std::string missing_files(const Rubric& rubric, const Submission& s) {
-  std::string missing;
-  for (const std::string& name : {rubric.vertex_shader, rubric.fragment_shader})
-    if (!fs::is_regular_file(s.folder / name)) missing += (missing.empty() ? "" : " and ") + name;
-  return missing.empty() ? "" : "missing " + missing;
+// Why the shaders cannot be rendered ("missing phong.frag", "phong.vert: symbolic link out of
+// the submission folder, expected a file inside it"), or "" when both are files inside the
+// student's folder. Nothing here reads a shader, so a refused one is never read.
+std::string unusable_shaders(const Rubric& rubric, const Submission& s) {
+  if (!s.unreadable.empty()) return s.unreadable;
+  std::string missing, refused;
+  for (const std::string& name : {rubric.vertex_shader, rubric.fragment_shader}) {
+    const SubmissionFile file = check_submission_file(s.folder, name);
+    if (file.problem == SubmissionFile::Problem::missing)
+      missing += (missing.empty() ? "" : " and ") + name;
+    else if (file.problem == SubmissionFile::Problem::refused)
+      refused += (refused.empty() ? "" : "; ") + file.message;
+  }
+  const std::string why = missing.empty() ? "" : "missing " + missing;
+  return why + (why.empty() || refused.empty() ? "" : "; ") + refused;
 }
 
 GradeStatus status_of(Kind kind) {
@@ -201,16 +212,16 @@ StudentGrade grade_student(const Rubric& rubric, const std::vector<RenderResult>
   g.student = submission.student;
   g.max_points = rubric.max_points();
   const std::string label = user_shader_name({rubric.vertex_shader, rubric.fragment_shader});
-  const std::string missing = missing_files(rubric, submission);
-  if (!missing.empty()) set_status(g, GradeStatus::missing, missing);
+  const std::string unusable = unusable_shaders(rubric, submission);
+  if (!unusable.empty()) set_status(g, GradeStatus::missing, unusable);
   // A program that does not compile fails the same way on every case: compiled once.
   std::optional<RenderFailure> compile_failure;
   std::optional<ShaderPaths> shaders;
-  if (missing.empty()) shaders.emplace(rubric, submission);
+  if (unusable.empty()) shaders.emplace(rubric, submission);
   for (std::size_t i = 0; i < rubric.items.size(); ++i) {
     ItemJudge judge(rubric.items[i], expected[i], report_dir, label);
-    if (!missing.empty()) {
-      judge.not_rendered({Kind::other, "not rendered: " + missing});
+    if (!unusable.empty()) {
+      judge.not_rendered({Kind::other, "not rendered: " + unusable});
     } else if (compile_failure) {
       judge.not_rendered(*compile_failure);
     } else {

@@ -15,8 +15,9 @@
 
 namespace glc {
 
-// The student's status in class.csv, worst first when several apply: a missing shader, then a
-// compile (or link) error, a timeout, a crash, a failure of the grader itself, else graded.
+// The student's status in class.csv, worst first when several apply: a missing shader (or one
+// the grader may not read: a link loop, a link out of the submission folder), then a compile (or
+// link) error, a timeout, a crash, a failure of the grader itself, else graded.
 enum class GradeStatus { missing, compile_error, timeout, crash, error, graded };
 
 const char* grade_status_name(GradeStatus status);  // "compile_error", ...
@@ -24,6 +25,9 @@ const char* grade_status_name(GradeStatus status);  // "compile_error", ...
 struct Submission {
   std::string student;  // the folder's name
   std::filesystem::path folder;
+  // Why the folder cannot be read ("PATH: symbolic link loop, expected a folder"); empty when
+  // it can. Such a student is graded `missing` with this as the note.
+  std::string unreadable{};
 };
 
 struct ItemGrade {
