@@ -53,6 +53,23 @@ TEST_CASE("a failing probe is a probe-fail with Expected, Observed and the deriv
   CHECK_THAT(read_text(dir / "out/report.html"), Catch::Contains("probe-fail"));
 }
 
+TEST_CASE("a probe's shading says which renders it is checked on") {
+  const fs::path dir = fresh_dir("probes_shading");
+  // Wrong for every render, but stated for per-fragment lighting only: reference and osmesa
+  // light per vertex, so it is not checked on them; reference-phong lights per fragment.
+  write_text(dir / "cases/p/s.yaml",
+             quad_case(R"p({at: [8, 8], rgb: [99, 99, 99], shading: fragment, why: "x"})p"));
+  const std::string run = "run '" + (dir / "cases/p/s.yaml").string() + "' --out '" +
+                          (dir / "out").string() + "' --backends ";
+  const CommandResult vertex = run_glconform(run + "reference,osmesa");
+  INFO(vertex.output);
+  CHECK(vertex.exit_code == 0);
+  const CommandResult fragment = run_glconform(run + "reference-phong,glsl-phong");
+  INFO(fragment.output);
+  CHECK(fragment.exit_code == 1);
+  CHECK_THAT(fragment.output, Catch::Contains("probe at (8, 8) on reference-phong"));
+}
+
 TEST_CASE(
     "goldens: a render that fails a probe is not written, and an exact golden does not hide it") {
   const fs::path dir = fresh_dir("probes_goldens");

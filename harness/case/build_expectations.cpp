@@ -62,6 +62,10 @@ PixelProbe probe_from(const YAML::Node& n, const std::string& file, int width, i
     p.rgba[c] = static_cast<int>(number_of(colour[c]));
   if (!rgba) p.rgba[3] = 255;
   p.tolerance = value_or(n, "tolerance", p.tolerance, number_of);
+  if (const YAML::Node s = n["shading"])
+    p.shading = s.Scalar() == "vertex"     ? ProbeShading::vertex
+                : s.Scalar() == "fragment" ? ProbeShading::fragment
+                                           : ProbeShading::any;
   p.why = n["why"].Scalar();
   p.line = location_of(n).line;
   return p;

@@ -305,6 +305,9 @@ Spec probes() {
               opt("rgba", numbers("expected [r, g, b, a], 0..255", 4, 4, channel)),
               opt("rgb", numbers("expected [r, g, b], 0..255; alpha not checked", 3, 3, channel)),
               opt("tolerance", integer("per-channel LSB; default 1", between(0, 255))),
+              opt("shading", choice("the renders it holds for: any (default), vertex (GL's "
+                                    "per-vertex lighting) or fragment (per-fragment lighting)",
+                                    {"any", "vertex", "fragment"})),
               req("why", text("the one-line derivation from the spec, e.g. "
                               "\"0.04 + 0.6 * 1 = 0.64 -> 163\""))});
   probe.exactly_one_of = {"at", "region"};

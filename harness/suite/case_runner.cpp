@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 
+#include "harness/backends/catalog.h"
 #include "harness/compare/heatmap.h"
 #include "harness/compare/probes.h"
 #include "harness/image/png_io.h"
@@ -127,9 +128,18 @@ void write_comparison_images(ComparisonRecord& rec, const PlannedComparison& p,
     rec.message += "; " + unwritten.back().error;
 }
 
-// The case's hand-derived probes on each side that has an image. A failing probe makes the
-// comparison a probe-fail whatever the images' agreement: a golden or an agreeing backend never
-// hides a pixel the spec fixes. Returns whether only the actual side failed one.
+// Whether a variant's backend lights per fragment (the catalog's per-fragment-lighting).
+bool lights_per_fragment(const std::string& variant) {
+  const std::string backend = variant.substr(0, variant.find('['));
+  const CatalogRow* row = find_backend(backend);
+  return row && std::find(row->capabilities.begin(), row->capabilities.end(),
+                          "per-fragment-lighting") != row->capabilities.end();
+}
+
+// The case's hand-derived probes on each side that has an image (those whose shading applies). A
+// failing probe makes the comparison a probe-fail whatever the images' agreement: a golden or an
+// agreeing backend never hides a pixel the spec fixes. Returns whether only the actual side failed
+// one.
 bool judge_probes(ComparisonRecord& rec, const std::vector<PixelProbe>& probes, const Rendered& e,
                   const Rendered& a) {
   std::string first_failure;
@@ -137,7 +147,9 @@ bool judge_probes(ComparisonRecord& rec, const std::vector<PixelProbe>& probes, 
   int failed = 0;
   for (const Rendered* side : {&e, &a}) {
     if (side->result.failure || !side->result.image) continue;
+    const bool per_fragment = lights_per_fragment(side->info.variant);
     for (const PixelProbe& p : probes) {
+      if (p.shading == (per_fragment ? ProbeShading::vertex : ProbeShading::fragment)) continue;
       ProbeRecord r{side->info.variant, p, check_probe(*side->result.image, p)};
       if (!r.outcome.passed) {
         if (failed++ == 0) first_failure = r.text();

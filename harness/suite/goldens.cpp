@@ -37,7 +37,10 @@ std::vector<GoldenTarget> golden_targets(const LoadedCase& loaded, const std::st
 
 GoldenCheck check_golden(const LoadedCase& loaded, const GoldenTarget& target) {
   GoldenCheck check{target, GoldenState::same, {}, render_reference(loaded, target.backend), {}};
+  const ProbeShading skipped =
+      target.backend == "reference-phong" ? ProbeShading::vertex : ProbeShading::fragment;
   for (const PixelProbe& p : loaded.expect.probes) {
+    if (p.shading == skipped) continue;
     const ProbeRecord r{target.backend, p, check_probe(check.rendered, p)};
     if (!r.outcome.passed) check.failing_probes.push_back(r.text());
   }
