@@ -1,5 +1,6 @@
 #include "harness/case/build_expectations.h"
 
+#include "harness/case/enum_names.h"
 #include "harness/case/reading.h"
 #include "harness/case/validate.h"
 
@@ -62,10 +63,7 @@ PixelProbe probe_from(const YAML::Node& n, const std::string& file, int width, i
     p.rgba[c] = static_cast<int>(number_of(colour[c]));
   if (!rgba) p.rgba[3] = 255;
   p.tolerance = value_or(n, "tolerance", p.tolerance, number_of);
-  if (const YAML::Node s = n["shading"])
-    p.shading = s.Scalar() == "vertex"     ? ProbeShading::vertex
-                : s.Scalar() == "fragment" ? ProbeShading::fragment
-                                           : ProbeShading::any;
+  if (const YAML::Node s = n["shading"]) p.shading = probe_shading_names().at(s.Scalar());
   p.why = n["why"].Scalar();
   p.line = location_of(n).line;
   return p;

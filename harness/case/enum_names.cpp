@@ -43,6 +43,13 @@ const std::map<std::string, SpecularModel>& specular_model_names() {
   return names;
 }
 
+const std::map<std::string, ProbeShading>& probe_shading_names() {
+  static const std::map<std::string, ProbeShading> names = {{"any", ProbeShading::any},
+                                                            {"vertex", ProbeShading::vertex},
+                                                            {"fragment", ProbeShading::fragment}};
+  return names;
+}
+
 const std::map<std::string, Primitive>& primitive_names() {
   static const std::map<std::string, Primitive> names = {
       {"triangles", Primitive::triangles},       {"triangle_strip", Primitive::triangle_strip},

@@ -5,6 +5,7 @@
 #include <map>
 #include <string>
 
+#include "scene/pixel_probe.h"
 #include "scene/scene.h"
 
 namespace glc {
@@ -16,6 +17,7 @@ const std::map<std::string, ColorMaterialMode>& color_material_mode_names();
 const std::map<std::string, ColorControl>& color_control_names();
 const std::map<std::string, SpecularModel>& specular_model_names();
 const std::map<std::string, Primitive>& primitive_names();
+const std::map<std::string, ProbeShading>& probe_shading_names();  // expect.probes[].shading
 const std::map<std::string, bool Enables::*>& capability_names();
 
 // The name of a primitive, for messages.

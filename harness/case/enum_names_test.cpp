@@ -22,6 +22,7 @@ std::vector<std::string> mapped_names(const std::string& key) {
   if (key == "color_control") return keys_of(glc::color_control_names());
   if (key == "specular_model") return keys_of(glc::specular_model_names());
   if (key == "primitive") return keys_of(glc::primitive_names());
+  if (key == "shading") return keys_of(glc::probe_shading_names());
   if (key == "enable") return keys_of(glc::capability_names());
   if (key == "space") return {"eye", "view"};  // compared as text by build_state.cpp
   return {};
