@@ -5,3 +5,9 @@ size: [64, 64]
 enable: [lighting]
 draws:
   - mesh: {grid: {n: 1, size: 2}}
+expect:
+  probes:
+    - region: [0, 0, 63, 63]
+      rgba: [10, 10, 10, 255]
+      why: >-
+        no light: e + a_cm*a_cs = 0 + 0.2*0.2 = 0.04 -> 10 (10.2); alpha = d_cm's 1

@@ -7,3 +7,9 @@ light_model:
 enable: [lighting]
 draws:
   - mesh: {grid: {n: 1, size: 2}}
+expect:
+  probes:
+    - region: [0, 0, 63, 63]
+      rgba: [51, 31, 10, 255]
+      why: >-
+        no light: a_cm*a_cs = 0.2*(1, 0.6, 0.2) = (0.2, 0.12, 0.04) -> (51, 30.6 -> 31, 10.2 -> 10)

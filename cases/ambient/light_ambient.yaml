@@ -11,3 +11,15 @@ lights:
 enable: [lighting, depth_test]
 draws:
   - mesh: {sphere: {radius: 1, slices: 32, stacks: 16}}
+expect:
+  probes:
+    - {region: [0, 0, 9, 9], rgba: [0, 0, 0, 0], why: "outside the sphere: the clear colour"}
+    - region: [24, 44, 56, 84]
+      rgba: [36, 36, 36, 255]
+      why: >-
+        left half, n.VP = n_x <= 0 at every vertex: 0.2*0.2 + 0.2*0.5 = 0.14 -> 36 (35.7)
+    - region: [89, 54, 89, 74]
+      rgb: [137, 137, 137]
+      why: >-
+        X = 89.5/51.2 - 1.25 = 0.498; a vertex's n_x is its X and X is affine in window x, so
+        Gouraud gives 0.14 + 0.8*0.498 = 0.538 -> 137 (137.3); per fragment 137.4..137.8

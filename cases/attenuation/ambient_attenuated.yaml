@@ -12,3 +12,9 @@ lights:
 enable: [lighting]
 draws:
   - mesh: {grid: {n: 4, size: 2}}
+expect:
+  probes:
+    - region: [0, 0, 63, 63]
+      rgba: [36, 36, 36, 255]
+      why: >-
+        att = 1/k0 = 1/2, d_cl = 0: 0.2*0.2 + 0.5*(0.2*1) = 0.14 -> 36 (35.7)

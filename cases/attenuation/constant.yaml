@@ -9,3 +9,13 @@ lights:
 enable: [lighting]
 draws:
   - mesh: {grid: {n: 16, size: 2}}
+expect:
+  probes:
+    - region: [63, 63, 64, 64]
+      rgb: [112, 112, 112]
+      why: >-
+        centre d = 1, att = 1/k0 = 0.5: 0.04 + 0.5*0.8*1 = 0.44 -> 112 (112.2; 112.1 here)
+    - at: [0, 0]
+      rgb: [69, 69, 69]
+      why: >-
+        corner d = sqrt(3): 0.04 + 0.5*0.8/sqrt(3) = 0.271 -> 69 (69.1; 69.4 at the centre)

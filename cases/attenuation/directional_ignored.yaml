@@ -10,3 +10,9 @@ lights:
 enable: [lighting]
 draws:
   - mesh: {grid: {n: 4, size: 2}}
+expect:
+  probes:
+    - region: [0, 0, 63, 63]
+      rgba: [214, 214, 214, 255]
+      why: >-
+        w = 0: att = 1 whatever k0, k1, k2: 0.04 + 0.8*(n.VP = 1) = 0.84 -> 214 (214.2)

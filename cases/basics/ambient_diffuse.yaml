@@ -9,3 +9,14 @@ lights:
 enable: [lighting, depth_test]
 draws:
   - mesh: {sphere: {radius: 1, slices: 32, stacks: 16}}
+expect:
+  probes:
+    - {region: [0, 0, 9, 9], rgba: [0, 0, 0, 0], why: "outside the sphere: the clear colour"}
+    - at: [93, 93]
+      rgb: [214, 214, 214]
+      why: >-
+        X = Y = 0.576, n ~ L = (1,1,1)/sqrt(3): 0.04 + 0.8*1 = 0.84 -> 214 (213.7 Gouraud)
+    - region: [51, 19, 57, 25]
+      rgba: [10, 10, 10, 255]
+      why: >-
+        lower crescent, n.VP <= 0 at all vertices (n.L = -0.3 at (54, 22)): 0.04 -> 10

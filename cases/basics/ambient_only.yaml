@@ -15,3 +15,10 @@ material:
 enable: [lighting, depth_test]
 draws:
   - mesh: {sphere: {radius: 1, slices: 32, stacks: 16}}
+expect:
+  probes:
+    - {region: [0, 0, 9, 9], rgba: [0, 0, 0, 0], why: "outside the sphere: the clear colour"}
+    - region: [30, 30, 97, 97]
+      rgba: [153, 102, 51, 255]
+      why: >-
+        a_cm*a_cl = (0.6, 0.4, 0.2)*1, no normal: (153, 102, 51); alpha d_cm's 1

@@ -10,3 +10,13 @@ lights:
 enable: [lighting]
 draws:
   - mesh: {grid: {n: 16, size: 2}}
+expect:
+  probes:
+    - region: [63, 63, 64, 64]
+      rgb: [112, 112, 112]
+      why: >-
+        centre d = 1, att = 1/(1 + 1) = 0.5: 0.04 + 0.5*0.8 = 0.44 -> 112 (112.0..112.2)
+    - at: [0, 0]
+      rgb: [40, 40, 40]
+      why: >-
+        corner d = sqrt(3): att = 1/4, n.VP = 0.577: 0.04 + 0.8*0.144 = 0.155 -> 40 (39.6; 40.1)

@@ -8,3 +8,9 @@ lights:
 enable: [lighting]
 draws:
   - mesh: {grid: {n: 1, size: 2}}
+expect:
+  probes:
+    - region: [0, 0, 63, 63]
+      rgba: [214, 214, 214, 255]
+      why: >-
+        0.2*0.2 + 0.8*1*(n.VP = 1) = 0.84 -> 214 (214.2)

@@ -16,3 +16,23 @@ lights:
 enable: [lighting, depth_test]
 draws:
   - mesh: {sphere: {radius: 1, slices: 32, stacks: 16}}
+expect:
+  probes:
+    - {region: [0, 0, 9, 9], rgba: [0, 0, 0, 0], why: "outside the sphere: the clear colour"}
+    - at: [30, 30]
+      rgba: [164, 10, 10, 255]
+      why: >-
+        n = (-0.654, -0.654, 0.379): red n.L = 0.755, 0.04 + 0.8*0.755 = 0.644 -> 164; g, b unlit
+        10
+    - at: [97, 30]
+      rgba: [10, 10, 164, 255]
+      why: >-
+        n = (0.654, -0.654, 0.379): blue n.L = 0.755 -> 0.644 -> 164; red, green n.L < 0 -> 10
+    - at: [30, 97]
+      rgba: [164, 164, 10, 255]
+      why: >-
+        n = (-0.654, 0.654, 0.379): red and green n.L = 0.755 each -> 164, 164; blue 10
+    - at: [97, 97]
+      rgba: [10, 164, 164, 255]
+      why: >-
+        n = (0.654, 0.654, 0.379): green and blue n.L = 0.755 each -> 164, 164; red 10

@@ -14,3 +14,15 @@ material:
 enable: [lighting, depth_test]
 draws:
   - mesh: {sphere: {radius: 1, slices: 32, stacks: 16}}
+expect:
+  probes:
+    - {region: [0, 0, 9, 9], rgba: [0, 0, 0, 0], why: "outside the sphere: the clear colour"}
+    - region: [28, 31, 30, 33]
+      rgba: [10, 10, 10, 255]
+      why: >-
+        n.VP <= 0 at all vertices (n.L = -0.17 at (29, 32)): f = 0, only 0.2*0.2 = 0.04 -> 10
+    - at: [64, 53]
+      rgba: [48, 48, 161, 255]
+      why: >-
+        n = (0.010, -0.205, 0.979): n.L = 0.740, (n.h)^128 = 0.898^128 ~ 1e-6: r = g = 0.04 +
+        0.2*0.740 = 0.188 -> 48, b = 0.04 + 0.8*0.740 = 0.632 -> 161

@@ -14,3 +14,15 @@ material:
 enable: [lighting, depth_test]
 draws:
   - mesh: {sphere: {radius: 1, slices: 32, stacks: 16}}
+expect:
+  probes:
+    - {region: [0, 0, 9, 9], rgba: [0, 0, 0, 0], why: "outside the sphere: the clear colour"}
+    - region: [28, 31, 30, 33]
+      rgba: [10, 10, 10, 255]
+      why: >-
+        n.VP <= 0 at all vertices (n.L = -0.17 at (29, 32)): f = 0, only 0.2*0.2 = 0.04 -> 10
+    - region: [73, 73, 75, 75]
+      rgba: [255, 255, 255, 255]
+      why: >-
+        the 5 vertices round n = h = (0.217, 0.195, 0.956) have n.h >= 0.992, (n.h)^32 >= 0.77: r =
+        g = 0.04 + 0.2 n.L + (n.h)^32 >= 1.005, clamped: white

@@ -15,3 +15,15 @@ material:
 enable: [lighting, depth_test]
 draws:
   - mesh: {sphere: {radius: 1, slices: 32, stacks: 16}}
+expect:
+  probes:
+    - {region: [0, 0, 9, 9], rgba: [0, 0, 0, 0], why: "outside the sphere: the clear colour"}
+    - region: [38, 24, 44, 30]
+      rgba: [10, 10, 10, 255]
+      why: >-
+        n.VP <= 0 at all vertices (n.L = -0.28 at (41, 27)): f = 0, only 0.2*0.2 = 0.04 -> 10
+    - at: [62, 82]
+      rgba: [80, 80, 196, 255]
+      why: >-
+        n = (-0.029, 0.361, 0.932): n.L = 0.760, n.h = 0.936, (n.h)^32 = 0.122: r = g = 0.04 +
+        0.2*0.760 + 0.122 = 0.314 -> 80, b = 0.04 + 0.8*0.760 + 0.122 = 0.770 -> 196

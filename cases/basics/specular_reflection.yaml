@@ -19,3 +19,15 @@ expect:
   compare:
     - {expected: reference, actual: reference-float}
     - {expected: reference-phong, actual: reference-phong-float}
+  probes:
+    - {region: [0, 0, 9, 9], rgba: [0, 0, 0, 0], why: "outside the sphere: the clear colour"}
+    - region: [38, 24, 44, 30]
+      rgba: [10, 10, 10, 255]
+      why: >-
+        n.VP <= 0 at all vertices (n.L = -0.28 at (41, 27)): f = 0, only 0.2*0.2 = 0.04 -> 10
+    - at: [62, 82]
+      rgba: [49, 49, 165, 255]
+      why: >-
+        basics/specular_half_vector's pixel: r.v = 2(n.L)n_z - L_z = 0.784, 0.784^32 = 0.0004
+        (n.h^32 gave 0.122): r = g = 0.04 + 0.2*0.760 = 0.192 -> 49, b = 0.04 + 0.8*0.760 = 0.648
+        -> 165

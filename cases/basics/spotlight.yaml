@@ -11,3 +11,17 @@ lights:
 enable: [lighting]
 draws:
   - mesh: {grid: {n: 16, size: 2}}
+expect:
+  probes:
+    - region: [63, 63, 64, 64]
+      rgb: [214, 214, 214]
+      why: >-
+        below the light: spot = 1 (cutoff 30, exponent 0), n.VP = 1: 0.04 + 0.8 = 0.84 -> 214
+    - region: [104, 0, 127, 127]
+      rgba: [10, 10, 10, 255]
+      why: >-
+        x >= 0.625 at every vertex: more than 30 degrees off the axis, spot = 0: 0.04 -> 10
+    - region: [0, 0, 23, 127]
+      rgba: [10, 10, 10, 255]
+      why: >-
+        x <= -0.625 at every vertex: spot = 0, only the global ambient 0.04 -> 10

@@ -14,3 +14,11 @@ color_material: {mode: ambient}
 draws:
   - mesh: {sphere: {radius: 1, slices: 32, stacks: 16}}
     color: [1, 0.6, 0.2, 1]
+expect:
+  probes:
+    - {region: [0, 0, 9, 9], rgba: [0, 0, 0, 0], why: "outside the sphere: the clear colour"}
+    - region: [63, 63, 64, 64]
+      rgba: [255, 204, 102, 255]
+      why: >-
+        centre, n.VP = n_z = 0.9986..1: c*(0.2 + 0.8) + 0.2*n_z = (1.2, 0.8, 0.4) -> (255, 204,
+        102)

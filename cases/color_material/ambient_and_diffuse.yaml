@@ -9,3 +9,11 @@ enable: [lighting, depth_test, color_material]
 draws:
   - mesh: {sphere: {radius: 1, slices: 32, stacks: 16}}
     color: [1, 0.6, 0.2, 1]
+expect:
+  probes:
+    - {region: [0, 0, 9, 9], rgba: [0, 0, 0, 0], why: "outside the sphere: the clear colour"}
+    - region: [63, 63, 64, 64]
+      rgba: [255, 184, 61, 255]
+      why: >-
+        centre, n.VP = n_z = 0.9986..1: 0.2c + c n_z = 1.2c = (1.2, 0.72, 0.24) -> (255, 184, 61);
+        the pixel centres give 183.4 (Gouraud) .. 183.6, within 1

@@ -41,3 +41,17 @@ expect:
       evidence: >-
         spec 2.14.3; measured with Mesa 22.3.6 softpipe at window (96, 64); face front_and_back
         matches the reference.
+  probes:
+    - region: [0, 0, 127, 35]
+      rgba: [0, 0, 0, 0]
+      why: >-
+        below both quads (y < 38.4): clear colour
+    - region: [9, 41, 55, 87]
+      rgba: [214, 214, 214, 255]
+      why: >-
+        front face, default material: 0.2*0.2 + 0.8*1*(n.VP = 1) = 0.84 -> 214
+    - region: [73, 41, 119, 87]
+      rgba: [255, 163, 61, 255]
+      why: >-
+        back face, two-sided: n flipped to (0, 0, 1), n.VP = 1; back d_cm = c: 0.2*0.2 + c*1 =
+        (1.04, 0.64, 0.24) -> (255, 163, 61)

@@ -10,3 +10,10 @@ color_material: {mode: diffuse}
 draws:
   - mesh: {sphere: {radius: 1, slices: 32, stacks: 16}}
     color: [1, 0.6, 0.2, 1]
+expect:
+  probes:
+    - {region: [0, 0, 9, 9], rgba: [0, 0, 0, 0], why: "outside the sphere: the clear colour"}
+    - region: [63, 63, 64, 64]
+      rgba: [255, 163, 61, 255]
+      why: >-
+        centre, n.VP = n_z = 0.9986..1: 0.2*0.2 + c*n_z = (1.04, 0.64, 0.24) -> (255, 163, 61)

@@ -12,3 +12,10 @@ color_material: {mode: emission}
 draws:
   - mesh: {sphere: {radius: 1, slices: 32, stacks: 16}}
     color: [1, 0.6, 0.2, 1]
+expect:
+  probes:
+    - {region: [0, 0, 9, 9], rgba: [0, 0, 0, 0], why: "outside the sphere: the clear colour"}
+    - region: [63, 63, 64, 64]
+      rgba: [255, 214, 112, 255]
+      why: >-
+        centre, n.VP = n_z = 0.9986..1: c + 0.04 + 0.2*n_z = (1.24, 0.84, 0.44) -> (255, 214, 112)

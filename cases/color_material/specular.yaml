@@ -14,3 +14,15 @@ color_material: {mode: specular}
 draws:
   - mesh: {sphere: {radius: 1, slices: 32, stacks: 16}}
     color: [1, 0.6, 0.2, 1]
+expect:
+  probes:
+    - {region: [0, 0, 9, 9], rgba: [0, 0, 0, 0], why: "outside the sphere: the clear colour"}
+    - at: [52, 62]
+      rgba: [227, 160, 93, 255]
+      why: >-
+        n = (-0.225, -0.029, 0.974) = n.VP = n.h (h = (0, 0, 1)), n_z^16 = 0.656: 0.04 + 0.2*0.974
+        + c*0.656 = (0.891, 0.629, 0.366) -> (227, 160, 93)
+    - at: [108, 64]
+      rgba: [35, 35, 35, 255]
+      why: >-
+        n = (0.869, 0.010, 0.494), n_z^16 ~ 1e-5: grey 0.04 + 0.2*0.494 = 0.139 -> 35 (34.9..35.4)

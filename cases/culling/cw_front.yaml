@@ -15,3 +15,14 @@ draws:
       - {position: [0.1, 0.4, 0]}
       - {position: [0.9, 0.4, 0]}
       - {position: [0.9, -0.4, 0]}
+expect:
+  probes:
+    - {region: [0, 0, 63, 15], rgba: [0, 0, 0, 0], why: "below both quads (y < 19.2): clear"}
+    - region: [5, 21, 26, 42]
+      rgba: [0, 0, 0, 0]
+      why: >-
+        with front_face CW the CCW red quad is back-facing, culled: the clear colour
+    - region: [37, 21, 58, 42]
+      rgba: [0, 255, 0, 255]
+      why: >-
+        the CW green quad is front-facing, kept: (0, 1, 0, 1)

@@ -15,3 +15,9 @@ draws:
       - {position: [0.1, 0.4, 0]}
       - {position: [0.9, 0.4, 0]}
       - {position: [0.9, -0.4, 0]}
+expect:
+  probes:
+    - region: [0, 0, 63, 63]
+      rgba: [0, 0, 0, 0]
+      why: >-
+        FRONT_AND_BACK culls both quads: the clear colour (0, 0, 0, 0) everywhere

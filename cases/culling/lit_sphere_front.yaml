@@ -10,3 +10,10 @@ enable: [lighting, depth_test, cull_face]
 cull_face: front
 draws:
   - mesh: {sphere: {radius: 1, slices: 32, stacks: 16}}
+expect:
+  probes:
+    - {region: [0, 0, 9, 9], rgba: [0, 0, 0, 0], why: "outside the sphere: the clear colour"}
+    - region: [30, 30, 97, 97]
+      rgba: [10, 10, 10, 255]
+      why: >-
+        far half, outward normals have n_z <= 0, n.VP <= 0: 0.2*0.2 = 0.04 -> 10 (10.2)

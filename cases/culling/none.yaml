@@ -14,3 +14,14 @@ draws:
       - {position: [0.1, 0.4, 0]}
       - {position: [0.9, 0.4, 0]}
       - {position: [0.9, -0.4, 0]}
+expect:
+  probes:
+    - {region: [0, 0, 63, 15], rgba: [0, 0, 0, 0], why: "below both quads (y < 19.2): clear"}
+    - region: [5, 21, 26, 42]
+      rgba: [255, 0, 0, 255]
+      why: >-
+        the CCW red quad (window x 3.2..28.8), not culled: its colour (1, 0, 0, 1)
+    - region: [37, 21, 58, 42]
+      rgba: [0, 255, 0, 255]
+      why: >-
+        the CW green quad (window x 35.2..60.8), not culled: its colour (0, 1, 0, 1)

@@ -14,3 +14,17 @@ draws:
     transform:
       - rotate: {angle: -30, axis: [0, 1, 0]}
     color: [0, 1, 0, 1]
+expect:
+  probes:
+    - region: [0, 0, 127, 10]
+      rgba: [0, 0, 0, 0]
+      why: >-
+        below both quads (window y < 12.8): clear
+    - region: [22, 15, 63, 112]
+      rgba: [255, 0, 0, 255]
+      why: >-
+        X < 0: red's eye z = -X tan 30 > green's X tan 30, so red's z_w = (1 - z)/2 is less
+    - region: [64, 15, 105, 112]
+      rgba: [0, 255, 0, 255]
+      why: >-
+        X > 0: green's eye z = X tan 30 is the larger, so green's depth is less: green

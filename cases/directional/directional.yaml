@@ -9,3 +9,9 @@ lights:
 enable: [lighting]
 draws:
   - mesh: {grid: {n: 8, size: 2}}
+expect:
+  probes:
+    - region: [0, 0, 63, 63]
+      rgba: [154, 154, 154, 255]
+      why: "VP = (1,0,1)/sqrt2 at every vertex: 0.2*0.2 + 0.8*1*0.7071 = 0.6057 -> 154; alpha d_cm
+        = 1 -> 255"

@@ -9,3 +9,9 @@ material:
 enable: [lighting]
 draws:
   - mesh: {grid: {n: 1, size: 2}}
+expect:
+  probes:
+    - region: [0, 0, 63, 63]
+      rgba: [51, 102, 153, 255]
+      why: "no light, a_cs = 0: c = e_cm + a_cm*0 = (0.2, 0.4, 0.6) -> (51, 102, 153); alpha d_cm
+        = 1 -> 255"

@@ -12,3 +12,16 @@ material:
 enable: [lighting, depth_test]
 draws:
   - mesh: {sphere: {radius: 1, slices: 32, stacks: 16}}
+expect:
+  probes:
+    - region: [0, 0, 9, 9]
+      rgba: [0, 0, 0, 0]
+      why: "outside the sphere: the clear colour (0,0,0,0)"
+    - region: [49, 16, 60, 27]
+      rgba: [87, 10, 10, 255]
+      why: "n.VP <= 0 at every vertex: e + a_cm*a_cs = (0.3,0,0) + 0.04 = (0.34, 0.04, 0.04) ->
+        (87, 10, 10)"
+    - at: [64, 64]
+      rgb: [207, 130, 130]
+      why: "Gouraud 0.929 of the pole, n.VP = 0.5774, and 0.071 of (0.138,0.138,0.981), 0.7255:
+        (0.3,0,0) + 0.04 + 0.8*0.5878 = (0.810, 0.510, 0.510) -> (207, 130, 130)"

@@ -15,3 +15,17 @@ material:
 enable: [lighting, depth_test]
 draws:
   - mesh: {sphere: {radius: 1, slices: 32, stacks: 16}}
+expect:
+  probes:
+    - region: [0, 0, 9, 9]
+      rgba: [0, 0, 0, 0]
+      why: "outside the sphere: the clear colour (0,0,0,0)"
+    - region: [36, 22, 46, 32]
+      rgba: [10, 10, 10, 255]
+      why: "n.VP <= 0 at every vertex: f = 0, no specular: a_cm*a_cs = 0.04 -> 10"
+    - region: [56, 56, 72, 72]
+      rgba: [255, 255, 255, 255]
+      why: "n.VP > 0 at every vertex: f*(n.h)^0*s_cm*s_cl = 1 is added, >= 1.04 -> 255"
+    - region: [72, 24, 91, 43]
+      rgba: [255, 255, 255, 255]
+      why: "n.VP > 0 at every vertex: 0.04 + 0.8*n.VP + 1 > 1 -> 255"

@@ -28,3 +28,20 @@ expect:
     - backend: osmesa-softpipe
       reason: The same strict cone test (ffvertex_prog.c is shared by every gallium driver).
       evidence: spec 2.14.1; ffvertex_prog.c SLT; measured with Mesa 22.3.6 softpipe at (63, 63).
+  probes:
+    - region: [0, 0, 127, 55]
+      rgba: [10, 10, 10, 255]
+      why: "every vertex off the axis: PV.s < 1 = cos 0, spot 0: a_cm*a_cs = 0.04 -> 10"
+    - region: [0, 72, 127, 127]
+      rgba: [10, 10, 10, 255]
+      why: "every vertex off the axis: spot 0: 0.04 -> 10"
+    - at: [63, 63]
+      rgb: [201, 201, 201]
+      shading: vertex  # Gouraud interpolation decides the value; Phong shading differs
+      why: "centre vertex: PV.s = (0,0,-1).(0,0,-1) = 1 >= cos 0, spot 1, n.VP 1: 0.84; neighbours
+        0.04; Gouraud 15/16, 1/16: 0.84*0.9375 + 0.04*0.0625 = 0.79 -> 201"
+    - at: [63, 64]
+      rgb: [189, 189, 189]
+      shading: vertex  # Gouraud interpolation decides the value; Phong shading differs
+      why: "Gouraud 7/8 of the centre vertex (0.84), 1/16 each of (-0.125,0) and (0,0.125) (0.04):
+        0.74 -> 189"

@@ -16,3 +16,8 @@ draws:
       - {position: [1, -1, 0]}
       - {position: [1, 1, 0]}
       - {position: [-1, 1, 0]}
+expect:
+  probes:
+    - region: [0, 0, 63, 63]
+      rgba: [36, 36, 36, 255]
+      why: "n = 0: n.VP = 0, f = 0: a_cm*a_cs + a_cm*a_cl = 0.04 + 0.2*0.5 = 0.14 -> 36"

@@ -21,3 +21,17 @@ draws:
       - {position: [0.9, -0.4, 0]}
       - {position: [0.9, 0.4, 0]}
       - {position: [0.1, 0.4, 0]}
+expect:
+  probes:
+    - region: [36, 20, 59, 43]
+      rgba: [255, 255, 255, 255]
+      why: "right quad, n = (0,0,1) = VP = h: 0.04 + 0.2*0.5 + 0.8*1 + 1^0*1*1 = 1.94 -> 255"
+    - region: [30, 20, 33, 43]
+      rgba: [0, 0, 0, 0]
+      why: "between the quads (x in -0.1..0.1): the clear colour (0,0,0,0)"
+    - region: [0, 0, 63, 15]
+      rgba: [0, 0, 0, 0]
+      why: "below the quads (y < -0.4): the clear colour (0,0,0,0)"
+    - region: [0, 48, 63, 63]
+      rgba: [0, 0, 0, 0]
+      why: "above the quads (y > 0.4): the clear colour (0,0,0,0)"

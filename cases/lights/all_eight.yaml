@@ -15,3 +15,9 @@ lights:
 enable: [lighting]
 draws:
   - mesh: {grid: {n: 1, size: 2}}
+expect:
+  probes:
+    - region: [0, 0, 63, 63]
+      rgba: [214, 214, 214, 255]
+      why: "eight lights from (0,0,1), n.VP = 1: 0.04 + 8*0.8*0.125 = 0.84 -> 214 (one missing:
+        0.74 -> 189)"

@@ -7,3 +7,8 @@ lights:
 enable: [lighting]
 draws:
   - mesh: {grid: {n: 1, size: 2}}
+expect:
+  probes:
+    - region: [0, 0, 63, 63]
+      rgba: [214, 214, 214, 255]
+      why: "light 0 defaults: d_cl 1 from (0,0,1), n.VP = 1; s_cm = 0: 0.04 + 0.8*1 = 0.84 -> 214"

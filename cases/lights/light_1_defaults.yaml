@@ -7,3 +7,8 @@ lights:
 enable: [lighting]
 draws:
   - mesh: {grid: {n: 1, size: 2}}
+expect:
+  probes:
+    - region: [0, 0, 63, 63]
+      rgba: [10, 10, 10, 255]
+      why: "light 1's defaults a_cl = d_cl = s_cl = 0: only a_cm*a_cs = 0.2*0.2 = 0.04 -> 10"

@@ -9,3 +9,8 @@ lights:
 enable: [lighting]
 draws:
   - mesh: {grid: {n: 1, size: 2}}
+expect:
+  probes:
+    - region: [0, 0, 63, 63]
+      rgba: [214, 214, 10, 255]
+      why: "light 4 from (0,0,1), n.VP = 1: 0.04 + 0.8*(1, 1, 0) -> (214, 214, 10)"

@@ -9,3 +9,9 @@ lights:
 enable: [lighting]
 draws:
   - mesh: {grid: {n: 1, size: 2}}
+expect:
+  probes:
+    - region: [0, 0, 63, 63]
+      rgba: [163, 61, 112, 255]
+      why: "light 7 from (0,0,1), n.VP = 1: 0.04 + 0.8*(0.75, 0.25, 0.5) = (0.64, 0.24, 0.44) ->
+        (163, 61, 112)"

@@ -18,3 +18,13 @@ material:
 enable: [lighting]
 draws:
   - mesh: {grid: {n: 32, size: 2}}
+expect:
+  probes:
+    - region: [0, 0, 127, 9]
+      rgba: [0, 0, 0, 0]
+      why: "below the quad (its edge projects to y = 12.5): the clear colour (0,0,0,0)"
+    - region: [16, 16, 111, 111]
+      rgba: [222, 222, 255, 255]
+      why: "h = (0.1961, 0, 1.9806)/1.9903 at every vertex, n.h = 0.99513, ^64 = 0.7318; n.VP =
+        0.9806: 0.04 + 0.1*0.9806 + 0.7318 = 0.8699 -> 222, B 0.04 + 0.5*0.9806 + 0.7318 = 1.26 ->
+        255"

@@ -12,3 +12,11 @@ draws:
   - mesh: {sphere: {radius: 1, slices: 32, stacks: 16}}
     transform:
       - scale: [10, 10, 10]
+expect:
+  probes:
+    - region: [0, 0, 9, 9]
+      rgba: [0, 0, 0, 0]
+      why: "outside the sphere: the clear colour (0,0,0,0)"
+    - region: [49, 16, 60, 27]
+      rgba: [10, 10, 10, 255]
+      why: "n.VP <= 0 at every vertex: a_cm*a_cs = 0.2*0.2 = 0.04 -> 10"
