@@ -17,3 +17,27 @@ draws:
       - {position: [0.9, -0.9, 0], normal: [1, 0, 0]}
       - {position: [0, 0.9, 0], normal: [0, 0, 1]}
       - {position: [-0.9, -0.9, 0], normal: [-1, 0, 0]}
+expect:
+  probes:
+    - region: [40, 44, 88, 44]
+      rgba: [162, 162, 162, 255]
+      shading: vertex
+      why: "top-vertex weight l = (y + 0.9)/1.8 = 0.3307 at y_ndc = -0.3047: primary 0.04 + 0.8 l
+        + secondary 1*l = 0.04 + 1.8 l = 0.6353 -> 162 (the centroid, y 44.8, is 0.64 -> 163)"
+    - region: [60, 20, 68, 20]
+      rgba: [66, 66, 66, 255]
+      shading: vertex
+      why: "y_ndc = -0.6797, l = 0.1224: 0.04 + 1.8 l = 0.2603 -> 66"
+    - region: [60, 100, 68, 100]
+      rgba: [255, 255, 255, 255]
+      shading: vertex
+      why: "y_ndc = 0.5703, l = 0.8168: 0.04 + 1.8 l = 1.51, clamped after the colour sum -> 255"
+    - region: [0, 100, 30, 127]
+      rgba: [0, 0, 0, 0]
+      why: "left of the edge x = -0.45 + y/2: clear"
+    - {region: [0, 0, 127, 5], rgba: [0, 0, 0, 0], why: "below the base (window y 6.4): clear"}
+    - region: [44, 44, 84, 44]
+      rgba: [255, 255, 255, 255]
+      shading: fragment
+      why: "per fragment n = normalize(l1 - l3, 0, l2), here n_z >= 0.68: 0.04 + 0.8 n_z + 1*n_z
+        >= 1.26, clamped -> 255"

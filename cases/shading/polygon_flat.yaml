@@ -11,3 +11,10 @@ draws:
       - {position: [-0.5, -0.9, 0], color: [0.3, 0.1, 0.8, 1]}
       - {position: [0.5, -0.9, 0], color: [0.8, 0.1, 0.3, 1]}
       - {position: [0.9, 0.1, 0], color: [1, 0.6, 0.1, 1]}
+expect:
+  probes:
+    - region: [24, 24, 40, 40]
+      rgba: [140, 255, 140, 255]
+      why: "POLYGON takes v0 (0.55, 1, 0.55): 0.55*255 = 140.25 -> 140, 255, 140"
+    - {region: [0, 0, 5, 5], rgba: [0, 0, 0, 0], why: "left of the edge v1 v2: clear"}
+    - {region: [0, 58, 5, 63], rgba: [0, 0, 0, 0], why: "left of the edge v0 v1: clear"}

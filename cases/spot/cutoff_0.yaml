@@ -12,3 +12,9 @@ lights:
 enable: [lighting]
 draws:
   - mesh: {grid: {n: 16, size: 2}}
+expect:
+  probes:
+    - region: [0, 0, 63, 63]
+      rgba: [10, 10, 10, 255]
+      why: "no vertex is on the axis through (0.03, 0.02), so PV.s < cos 0 = 1 and spot = 0 at
+        every vertex: e + a_cm*a_cs = 0.2*0.2 = 0.04 -> 10 everywhere"

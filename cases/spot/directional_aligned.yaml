@@ -11,3 +11,9 @@ lights:
 enable: [lighting]
 draws:
   - mesh: {grid: {n: 4, size: 2}}
+expect:
+  probes:
+    - region: [0, 0, 63, 63]
+      rgba: [214, 214, 214, 255]
+      why: "PV = (0,0,-1) = s, 1 >= cos 30, spot = 1^0 = 1 at every vertex: 0.04 + 0.8*(n.VP = 1)
+        = 0.84 -> 214 everywhere"

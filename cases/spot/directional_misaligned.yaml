@@ -12,3 +12,9 @@ lights:
 enable: [lighting]
 draws:
   - mesh: {grid: {n: 4, size: 2}}
+expect:
+  probes:
+    - region: [0, 0, 63, 63]
+      rgba: [10, 10, 10, 255]
+      why: "PV.s = (0,0,-1).(1,0,-1)/sqrt2 = 0.707 < cos 30 = 0.866: spot = 0 at every vertex,
+        0.2*0.2 = 0.04 -> 10 everywhere"

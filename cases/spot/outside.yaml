@@ -12,3 +12,9 @@ lights:
 enable: [lighting]
 draws:
   - mesh: {grid: {n: 16, size: 2}}
+expect:
+  probes:
+    - region: [0, 0, 63, 63]
+      rgba: [10, 10, 10, 255]
+      why: "PV.s = (x + 0.2)/(sqrt(x^2+y^2+1)*1.0198) <= 0.832 (at x = 1, y = 0) < cos 20 = 0.940:
+        spot = 0 removes the light's ambient too, 0.04 -> 10 everywhere"

@@ -19,3 +19,15 @@ draws:
     transform:
       - translate: [0.5, 0, 0]
       - rotate: {angle: 180, axis: [0, 1, 0]}
+expect:
+  probes:
+    - region: [10, 42, 54, 86]
+      rgba: [214, 10, 10, 255]
+      why: "left quad, front face, n = (0,0,1): front diffuse (0.8,0,0): (0.04 + 0.8*1, 0.04,
+        0.04) = (0.84, 0.04, 0.04) -> (214, 10, 10)"
+    - region: [74, 42, 118, 86]
+      rgba: [10, 214, 10, 255]
+      why: "right quad shows its back: back diffuse (0, 0.8, 0), normal -(0,0,-1) = (0,0,1):
+        (0.04, 0.84, 0.04) -> (10, 214, 10)"
+    - {region: [60, 40, 67, 88], rgba: [0, 0, 0, 0], why: "between the quads (x -0.1..0.1): clear"}
+    - {region: [0, 0, 127, 30], rgba: [0, 0, 0, 0], why: "below the quads (y < -0.4): clear"}
