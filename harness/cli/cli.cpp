@@ -22,7 +22,8 @@ struct Command {
 constexpr Command kCommands[] = {
     {"run", cmd_run,
      "run [PATHS...] [--backends A,B] [--out DIR] [--junit FILE] [-j N] [--shard I/N] "
-     "[--filter RE]\n      render and compare every case; exit 0 pass, 1 fail, 2 bad input",
+     "[--filter RE]\n      render and compare every case; exit 0 pass, 1 fail, 2 bad input, 4 "
+     "report not written",
      &kRunHelp},
     {"render", cmd_render,
      "render CASE --backend B -o OUT.png [--timeout S] [--egl-device N]\n      one case, one "

@@ -22,8 +22,8 @@ options:
   --cases-root DIR   folder case names are relative to (default: cases)
   -h, --help         this text
 
-exit: 0 every comparison passed or failed as a recorded known deviation; 1 any failure, crash,
-      timeout or unexpected pass; 2 bad input (options or a case), nothing written; 4 a file
+exit: 0 every comparison passed or failed as a recorded known deviation; 1 any failure (a
+      hand-derived probe included: probe-fail), crash, timeout or unexpected pass; 2 bad input (options or a case), nothing written; 4 a file
       of the report (results.json, report.html, the JUnit file, an image) could not be
       written, e.g. on a full disk: the file and the error are printed, and the run stops
 )";
@@ -77,7 +77,8 @@ options:
   -h, --help         this text
 
 exit: 0 every golden matches (--check) or was written (--update); 1 a golden is missing or
-      differs, or could not be written; 2 bad input or --update under CI=true
+      differs, or could not be written, or a render fails a probe of its case (expect.probes:
+      no golden is written from it); 2 bad input or --update under CI=true
 )";
 
 const char* const kGradeHelp =
