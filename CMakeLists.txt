@@ -18,6 +18,40 @@ if("$ENV{CI}" STREQUAL "true")
   add_compile_options(-Werror)
 endif()
 
+# Sanitizers and fuzzing (docs/fuzzing-and-sanitizers.md). GLC_SANITIZE lists the sanitizers
+# every target is built with (`address,undefined`; ON means that list); a report ends the
+# program, so it fails the test that met it. With AddressSanitizer, whose shadow memory alone
+# reserves terabytes of address space, no RLIMIT_AS or RLIMIT_DATA bound can hold: the build
+# defines GLC_ADDRESS_SANITIZER, and the isolation code bounds a worker's memory with ASan's
+# hard_rss_limit_mb instead (harness/isolation/child_process.h).
+set(GLC_SANITIZE "" CACHE STRING "Sanitizers to build every target with, e.g. address,undefined")
+if(GLC_SANITIZE STREQUAL "ON")
+  set(GLC_SANITIZE "address,undefined")
+endif()
+if(GLC_SANITIZE)
+  add_compile_options(-fsanitize=${GLC_SANITIZE} -fno-sanitize-recover=all
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${GLC_SANITIZE})
+  # Under the sanitizers' instrumentation GCC 12's -Wmaybe-uninitialized fires inside libstdc++'s
+  # <regex> (std::function members of its _StateT), which -Werror would turn into errors.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
+  if(GLC_SANITIZE MATCHES "address")
+    add_compile_definitions(GLC_ADDRESS_SANITIZER)
+  endif()
+endif()
+# GLC_FUZZ builds the case loader's libFuzzer target, glc_case_fuzz (harness/case/fuzz/); clang
+# only, normally with GLC_SANITIZE=address,undefined (tools/fuzz does both).
+option(GLC_FUZZ "Build the case loader's libFuzzer target (needs clang)" OFF)
+if(GLC_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GLC_FUZZ=ON needs clang (-DCMAKE_CXX_COMPILER=clang++): libFuzzer is "
+      "part of clang")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_package(glm REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Catch2 2 REQUIRED)

@@ -8,11 +8,13 @@ GLC_BUILD="$GLC_ROOT/build"
 # Build tools and libraries, plus the run-time pieces the -dev packages do not pull in:
 # libgl1-mesa-dri (llvmpipe/softpipe for EGL), xvfb + xauth + xdotool (GLFW needs an X display;
 # the view test presses keys), chromium (the HTML report is checked in a headless browser),
-# clang-format (the format check).
+# clang-format (the format check), clang + libclang-rt-14-dev (tools/fuzz: libFuzzer and clang's
+# sanitizer runtimes are in libclang-rt-14-dev, which clang's dependencies only recommend, so a
+# --no-recommends install of clang alone cannot link -fsanitize=fuzzer).
 GLC_PACKAGES=(cmake ninja-build g++ pkg-config
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libglfw3-dev
   libopenimageio-dev libglm-dev catch2 libyaml-cpp-dev
-  xvfb xauth xdotool chromium clang-format)
+  xvfb xauth xdotool chromium clang-format clang libclang-rt-14-dev)
 
 glc_missing_packages() {
   local missing=() p

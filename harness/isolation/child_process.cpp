@@ -101,9 +101,30 @@ std::string read_text_file(const std::string& path) {
 }
 
 void limit_own_address_space(long mib) {
+#ifdef GLC_ADDRESS_SANITIZER
+  static_cast<void>(mib);
+#else
   const rlim_t bytes = static_cast<rlim_t>(mib) * 1024 * 1024;
   const rlimit limit{bytes, bytes};
   setrlimit(RLIMIT_AS, &limit);
+#endif
+}
+
+void add_worker_sanitizer_options(std::vector<std::string>& env, long mib) {
+#ifdef GLC_ADDRESS_SANITIZER
+  const std::string key = "ASAN_OPTIONS=";
+  const auto held = std::find_if(
+      env.begin(), env.end(), [&](const std::string& entry) { return entry.rfind(key, 0) == 0; });
+  std::string options = "detect_leaks=0";
+  if (held != env.end()) {
+    if (held->size() > key.size()) options += ":" + held->substr(key.size());
+    env.erase(held);
+  }
+  env.push_back(key + options + ":hard_rss_limit_mb=" + std::to_string(mib));
+#else
+  static_cast<void>(env);
+  static_cast<void>(mib);
+#endif
 }
 
 bool die_with_parent() {

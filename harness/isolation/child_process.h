@@ -38,8 +38,22 @@ std::string signal_text(int wait_status);
 // The whole file as text; "" when it cannot be read.
 std::string read_text_file(const std::string& path);
 
-// Limits this process's address space (RLIMIT_AS), as a child does before loading Mesa.
+// Limits this process's address space (RLIMIT_AS) to `mib` MiB, as a worker does before loading
+// Mesa. In a build with AddressSanitizer (the compile definition GLC_ADDRESS_SANITIZER, from
+// the GLC_SANITIZE option) it does nothing: ASan's shadow memory alone reserves about 20 TiB of
+// address space, so under any RLIMIT_AS (or RLIMIT_DATA, which counts the same private
+// mappings) its next mmap fails. There the bound is add_worker_sanitizer_options's.
 void limit_own_address_space(long mib);
+
+// Adds to a worker's environment what a build with AddressSanitizer needs instead; nothing in
+// an ordinary build. Under ASan the worker's ASAN_OPTIONS become detect_leaks=0, then whatever
+// the environment held (so ASAN_OPTIONS=detect_leaks=1 turns leak checks back on), then
+// hard_rss_limit_mb=mib (a later flag wins, so the bound always holds): ASan ends the worker
+// ("hard rss limit exhausted") once its resident memory passes `mib` MiB. Leaks are not
+// checked because every Mesa backend leaks at exit, inside libOSMesa or, for EGL, inside
+// swrast_dri.so, which Mesa has unloaded by the time LeakSanitizer looks, so no suppression can
+// name it (docs/fuzzing-and-sanitizers.md).
+void add_worker_sanitizer_options(std::vector<std::string>& env, long mib);
 
 // Asks the kernel to kill this process when its parent dies, so a child left on an endless
 // shader does not outlive a parent that crashed or was killed. Returns false when the parent

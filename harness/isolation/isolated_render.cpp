@@ -54,7 +54,13 @@ RenderResult collect(int status, const std::string& dir, const std::string& chil
     return failure(Kind::other, with_stderr("the render exited with code " + std::to_string(code) +
                                                 " and left no result",
                                             child_stderr));
-  if (code == 0 && !info->failure) {
+  // A worker that reported success and then exited nonzero (a sanitizer's report at exit, such
+  // as LeakSanitizer's) has failed; without this its result would hold neither image nor failure.
+  if (code != 0 && !info->failure)
+    return failure(Kind::other, with_stderr("the render reported success, then exited with code " +
+                                                std::to_string(code),
+                                            child_stderr));
+  if (!info->failure) {
     try {
       const std::string raw = dir + "/image.rgba";
       info->image = fs::exists(raw) ? read_raw_image(raw) : read_png(dir + "/image.png");
@@ -89,9 +95,10 @@ WorkerResult run_worker(WorkerRequest request, const IsolationOptions& options, 
   std::vector<std::string> args = {
       options.program.empty() ? default_worker_program() : options.program, "worker"};
   for (std::string& a : worker_arguments(request)) args.push_back(std::move(a));
+  std::vector<std::string> env = child_environment(request.backend, options.egl_device);
+  add_worker_sanitizer_options(env, options.address_space_mib);
   const auto start = std::chrono::steady_clock::now();
-  const ChildOutcome child = run_child(
-      std::move(args), child_environment(request.backend, options.egl_device), dir.path(), timeout);
+  const ChildOutcome child = run_child(std::move(args), std::move(env), dir.path(), timeout);
   if (!child.start_error.empty()) return {failure(Kind::other, child.start_error), {}};
   if (!child.wait_status)
     return {failure(Kind::timeout, with_stderr("no result after " + seconds_text(timeout) +
@@ -121,8 +128,7 @@ std::string default_worker_program() {
     const fs::path worker = self.parent_path() / "glconform-worker";
     if (fs::exists(worker, ec)) return worker.string();
     // glconform itself answers `worker`; any other program (a test) uses the build's worker.
-    if (self.filename() != "glconform" && fs::exists(GLC_BUILT_WORKER, ec))
-      return GLC_BUILT_WORKER;
+    if (self.filename() != "glconform" && fs::exists(GLC_BUILT_WORKER, ec)) return GLC_BUILT_WORKER;
   }
   return "/proc/self/exe";
 }

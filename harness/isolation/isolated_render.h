@@ -25,7 +25,7 @@ inline constexpr double kMaxTimeoutSeconds = 3600;
 
 struct IsolationOptions {
   double timeout_seconds = 30;    // then the child is killed (SIGKILL): Kind::timeout
-  long address_space_mib = 4096;  // the child's RLIMIT_AS
+  long address_space_mib = 4096;  // the child's RLIMIT_AS (ASan: child_process.h)
   std::optional<int> egl_device;  // egl only: render on EGL device N
   // The child program: empty means glconform-worker beside this executable (which starts
   // without OpenImageIO), else this executable itself when it is glconform, else the worker
