@@ -24,8 +24,8 @@ struct PixelProbe {
   bool check_alpha = true;             // false for an `rgb` probe
   int tolerance = 1;                   // largest per-channel difference, in LSB, that passes
   ProbeShading shading = ProbeShading::any;
-  std::string why;  // the one-line derivation, e.g. "0.04 + 0.6 = 0.64 -> 163"
-  int line = 0;     // where the case states it, for messages
+  std::string why{};  // the one-line derivation, e.g. "0.04 + 0.6 = 0.64 -> 163"
+  int line = 0;       // where the case states it, for messages
 };
 
 }  // namespace glc
