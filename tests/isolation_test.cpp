@@ -198,13 +198,19 @@ TEST_CASE("the child's own failures come back as results with their messages") {
   CHECK(compile.failure->message.find("broken.frag: compile failed") != std::string::npos);
   CHECK(compile.renderer.rfind("llvmpipe", 0) == 0);
 
-  // RLIMIT_AS reaches the child: 256 MiB is too little even to map libOSMesa (LLVM inside).
+  // The memory bound reaches the child: 256 MiB is too little even to map libOSMesa (LLVM
+  // inside). Under AddressSanitizer the bound is ASan's hard_rss_limit_mb instead of RLIMIT_AS
+  // (child_process.h), and ASan's own report names it.
   IsolationOptions small = options();
   small.address_space_mib = 256;
   const RenderResult starved = render_isolated(sphere, "osmesa", small);
   INFO(describe(starved));
   REQUIRE(starved.failure.has_value());
+#ifdef GLC_ADDRESS_SANITIZER
+  CHECK(starved.failure->message.find("hard rss limit exhausted (256Mb") != std::string::npos);
+#else
   CHECK(starved.failure->message.find("failed to map segment") != std::string::npos);
+#endif
 
   const std::string bad = scratch.write("bad.yaml", "lights:\n  - index: 9\ndraws: []\n");
   const RenderResult rejected = render_isolated(bad, "osmesa", options());

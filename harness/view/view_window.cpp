@@ -9,6 +9,13 @@
 
 #include <cstdlib>
 
+#ifdef GLC_ADDRESS_SANITIZER
+#include <dlfcn.h>
+#include <link.h>
+
+#include <cstring>
+#endif
+
 namespace glc {
 
 // The few GL calls the window makes, taken from its own context through glfwGetProcAddress,
@@ -33,6 +40,24 @@ std::string g_glfw_error;  // GLFW reports errors through a callback without a u
 void remember_error(int, const char* description) {
   g_glfw_error = description;
 }
+
+#ifdef GLC_ADDRESS_SANITIZER
+// GLX loads a Mesa DRI driver (swrast_dri.so under Xvfb) for the window's context and unloads
+// it in glfwTerminate. What the driver keeps in its own globals is reachable until then and
+// unreachable after, so LeakSanitizer reports it at exit, with frames that read as another
+// module's because the driver is gone. In a build with AddressSanitizer the window keeps every
+// loaded *_dri.so resident (RTLD_NODELETE), so that the leak check sees the driver's memory
+// as the reachable memory it is, and still checks everything else
+// (docs/fuzzing-and-sanitizers.md).
+int keep_dri_module(dl_phdr_info* info, std::size_t, void*) {
+  const char* name = info->dlpi_name;
+  const std::size_t n = std::strlen(name);
+  constexpr std::size_t suffix = sizeof("_dri.so") - 1;
+  if (n > suffix && std::strcmp(name + n - suffix, "_dri.so") == 0)
+    dlopen(name, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+  return 0;
+}
+#endif
 
 bool set(const char* name) {
   const char* value = std::getenv(name);
@@ -61,6 +86,9 @@ ViewWindow::ViewWindow(int width, int height, const std::string& title) : title_
     throw NoDisplay("no OpenGL window on this display: " + g_glfw_error);
   }
   glfwMakeContextCurrent(window_);
+#ifdef GLC_ADDRESS_SANITIZER
+  dl_iterate_phdr(keep_dri_module, nullptr);
+#endif
   gl_ = new Gl;
   bool complete = true;
 #define GLC_VIEW_GL_LOAD(name)                                                  \
