@@ -49,7 +49,8 @@ const char* kQuad =
 TEST_CASE("render exits 0 and writes the PNG for every Mesa backend") {
   const Scratch s;
   const std::string c = s.write("quad.yaml", kQuad);
-  for (const char* backend : {"osmesa", "osmesa-softpipe", "egl", "glsl-gouraud", "glsl-phong"}) {
+  for (const char* backend :
+       {"osmesa", "osmesa-softpipe", "egl", "glsl-gouraud", "glsl-phong", "glsl-phong-builtins"}) {
     const std::string out = s.path(std::string(backend) + ".png");
     const Run r = s.render(c + " --backend " + backend + " -o " + out);
     INFO(backend << ": " << r.err);

@@ -55,13 +55,14 @@ LoadedCase load(const std::string& name) {
 
 TEST_CASE("default comparisons pit every Mesa path against the reference that models it") {
   const auto plan = plan_comparisons(load("basics/ambient_only"), {});
-  REQUIRE(plan.size() == 5);
+  REQUIRE(plan.size() == 6);
   std::set<std::string> pairs;
   for (const PlannedComparison& c : plan)
     pairs.insert(c.expected.label() + " vs " + c.actual.label());
   CHECK(pairs == std::set<std::string>{
                      "reference vs osmesa", "reference vs egl", "reference vs glsl-gouraud",
-                     "reference[softpipe] vs osmesa-softpipe", "reference-phong vs glsl-phong"});
+                     "reference[softpipe] vs osmesa-softpipe", "reference-phong vs glsl-phong",
+                     "reference-phong vs glsl-phong-builtins"});
   CHECK(plan[0].tolerance.threshold == 1);
   CHECK(plan[0].tolerance.edge == 1);
 }
@@ -76,8 +77,8 @@ TEST_CASE("the backends option keeps the comparisons whose actual side is listed
 TEST_CASE("each render is planned once even when several comparisons use it") {
   PlannedCase c{load("basics/ambient_only"), {}};
   c.comparisons = plan_comparisons(c.loaded, {});
-  // reference, reference[softpipe], reference-phong and the five Mesa backends.
-  CHECK(c.renders().size() == 8);
+  // reference, reference[softpipe], reference-phong and the six Mesa backends.
+  CHECK(c.renders().size() == 9);
 }
 
 TEST_CASE("bad selections are refused before anything loads") {

@@ -45,6 +45,8 @@ std::string key_script(const fs::path& dir, const std::string& case_path) {
          "wait_for 'view: keys:' || exit 10\n"
          "xdotool key --window $win 5; wait_for 'view: osmesa:' || exit 11\n"
          "xdotool key --window $win d; wait_for 'osmesa against reference:' || exit 12\n"
+         "xdotool key --window $win 0; wait_for 'glsl-phong-builtins against reference-phong:' || "
+         "exit 14\n"
          "xdotool key --window $win 9; wait_for 'glsl-phong against reference-phong:' || exit 13\n"
          "xdotool key --window $win Escape\n"
          "wait $pid\n";

@@ -15,6 +15,17 @@ draws:
   - mesh: {sphere: {radius: 1, slices: 32, stacks: 16}}
     color: [1, 0.6, 0.2, 1]
 expect:
+  known_deviations:
+    - backend: glsl-phong-builtins
+      reason: >-
+        Light 0 keeps its default position (0, 0, 1, 0), for which Mesa's
+        gl_LightSource[0].halfVector is (0, 0, 0, 0); a shader that reads the half vector from
+        the built-in loses the highlight (195 LSB at most, 3,600 pixels over the threshold).
+      evidence: >-
+        GL 2.1 2.14.1 and GLSL 1.20 7.5; measured with Mesa 22.3.6 llvmpipe; with position
+        (0, 0, 2, 0), the same direction, the comparison passes at 0 LSB, as glsl-phong does
+        with the default; isolated in builtins/half_vector_default_light (docs/mesa-notes.md
+        "Built-in uniforms").
   probes:
     - {region: [0, 0, 9, 9], rgba: [0, 0, 0, 0], why: "outside the sphere: the clear colour"}
     - at: [52, 62]

@@ -20,6 +20,7 @@ draws:
 expect:
   compare:
     - {expected: reference-phong, actual: glsl-phong}
+    - {expected: reference-phong, actual: glsl-phong-builtins}
     - {expected: reference-phong, actual: reference-phong-float}
   probes:
     - region: [73, 73, 79, 79]

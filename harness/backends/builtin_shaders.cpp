@@ -19,12 +19,29 @@ std::string with_lighting(const std::string& stage_text) {
          "#line 2 0\n" + stage_text.substr(end_of_version);
 }
 
+// The program's two files under harness/shaders/ are STEM.vert and STEM.frag.
+std::string file_stem(BuiltinProgram program) {
+  switch (program) {
+    case BuiltinProgram::gouraud:
+      return "gouraud";
+    case BuiltinProgram::phong:
+      return "phong";
+    case BuiltinProgram::phong_builtins:
+      return "phong_builtins";
+  }
+  throw std::logic_error("no such built-in program");
+}
+
 }  // namespace
 
 ShaderPair builtin_program(BuiltinProgram program) {
-  const std::string stem = program == BuiltinProgram::phong ? "phong" : "gouraud";
-  return {stem + ".vert", with_lighting(file_text(stem + ".vert")), stem + ".frag",
-          with_lighting(file_text(stem + ".frag"))};
+  const std::string stem = file_stem(program);
+  // phong_builtins reads the lighting through GLSL's built-ins itself: nothing is inserted.
+  const auto stage = [program](const std::string& name) {
+    return program == BuiltinProgram::phong_builtins ? file_text(name)
+                                                     : with_lighting(file_text(name));
+  };
+  return {stem + ".vert", stage(stem + ".vert"), stem + ".frag", stage(stem + ".frag")};
 }
 
 }  // namespace glc

@@ -13,7 +13,10 @@ struct ShaderFile {
 
 const std::vector<ShaderFile>& builtin_shader_files();
 
-enum class BuiltinProgram { gouraud, phong };
+// gouraud.vert/.frag and phong.vert/.frag implement the equation with ff_lighting.glsl;
+// phong_builtins.vert/.frag are standalone and read the lighting through GLSL 1.20's built-in
+// uniforms, the derived products included (harness/shaders/README.md).
+enum class BuiltinProgram { gouraud, phong, phong_builtins };
 
 struct ShaderPair {
   std::string vertex_name;
@@ -22,7 +25,8 @@ struct ShaderPair {
   std::string fragment;
 };
 
-// The program's two stages, each with ff_lighting.glsl inserted after its #version line.
+// The program's two stages: for gouraud and phong each with ff_lighting.glsl inserted after its
+// #version line, for phong_builtins as the files are.
 ShaderPair builtin_program(BuiltinProgram program);
 
 }  // namespace glc

@@ -29,6 +29,9 @@ std::unique_ptr<Backend> make_glsl_gouraud(const BackendRequest&) {
 std::unique_ptr<Backend> make_glsl_phong(const BackendRequest&) {
   return make_glsl_backend(BuiltinProgram::phong);
 }
+std::unique_ptr<Backend> make_glsl_phong_builtins(const BackendRequest&) {
+  return make_glsl_backend(BuiltinProgram::phong_builtins);
+}
 std::unique_ptr<Backend> make_user_glsl(const BackendRequest& r) {
   const std::optional<UserShaderPair> pair = parse_user_shader_name(r.name);
   return pair ? make_user_glsl_backend(pair->vertex, pair->fragment) : nullptr;
@@ -115,6 +118,16 @@ const std::vector<CatalogRow> kRows = {
      .default_comparison = D::every_case,
      .default_order = 5,
      .make = make_glsl_phong},
+    {.name = "glsl-phong-builtins",
+     .what = "harness/shaders/ per-fragment program on GLSL's built-in uniforms, OSMesa llvmpipe",
+     .kind = K::glsl,
+     .isolated = true,
+     .gallium_driver = "llvmpipe",
+     .capabilities = {"glsl-120", "per-fragment-lighting"},
+     .modelled_by = "reference-phong",
+     .default_comparison = D::every_case,
+     .default_order = 6,
+     .make = make_glsl_phong_builtins},
     {.name = kUserShaderPrefix,
      .what = "a user's shader pair glsl:VERT,FRAG on OSMesa llvmpipe",
      .kind = K::glsl,

@@ -15,8 +15,8 @@ TEST_CASE("the built-in catalog lists the names of docs/case-format.md in report
   CHECK(known_backend_names() ==
         std::vector<std::string>{"reference", "reference-phong", "reference-float",
                                  "reference-phong-float", "osmesa", "osmesa-softpipe", "egl",
-                                 "glsl-gouraud", "glsl-phong"});
-  CHECK(known_backend_list().ends_with("glsl-phong, glsl:VERT,FRAG"));
+                                 "glsl-gouraud", "glsl-phong", "glsl-phong-builtins"});
+  CHECK(known_backend_list().ends_with("glsl-phong, glsl-phong-builtins, glsl:VERT,FRAG"));
   for (const std::string& name : known_backend_names()) {
     INFO(name);
     REQUIRE(find_backend(name));
@@ -36,7 +36,8 @@ TEST_CASE("a case that states no comparison compares every Mesa path with its re
                                             {"reference", "egl"},
                                             {"reference", "glsl-gouraud"},
                                             {"reference", "osmesa-softpipe"},
-                                            {"reference-phong", "glsl-phong"}});
+                                            {"reference-phong", "glsl-phong"},
+                                            {"reference-phong", "glsl-phong-builtins"}});
   // Only the reference renders the reflection model: float against double.
   CHECK(default_comparisons(true) ==
         Pairs{{"reference", "reference-float"}, {"reference-phong", "reference-phong-float"}});
@@ -56,6 +57,7 @@ TEST_CASE("each backend is modelled by the reference of its shading and coverage
   CHECK(model("egl") == "reference");
   CHECK(model("glsl-gouraud") == "reference");
   CHECK(model("glsl-phong") == "reference-phong");
+  CHECK(model("glsl-phong-builtins") == "reference-phong");
   CHECK(model("glsl:a,b") == "reference");
 }
 
@@ -77,6 +79,7 @@ TEST_CASE("only the reference and users' shaders render the reflection specular 
   CHECK(v.names == known_backend_names());
   CHECK(v.renders_reflection("reference-float"));
   CHECK_FALSE(v.renders_reflection("glsl-phong"));
+  CHECK_FALSE(v.renders_reflection("glsl-phong-builtins"));
   CHECK(v.renders_reflection("glsl:a,b"));
 }
 
@@ -105,12 +108,12 @@ TEST_CASE("adding a backend is one catalog row plus its implementation") {
                   .capabilities = {"double-precision"},
                   .modelled_by = "reference",
                   .default_comparison = DefaultComparison::every_case,
-                  .default_order = 6,
+                  .default_order = 7,
                   .make = make_clear_only});
   const BackendCatalog catalog(rows);
   REQUIRE(catalog.find("toy-clear"));
   CHECK(catalog.names().back() == "toy-clear");
-  CHECK(catalog.name_list().ends_with("glsl-phong, toy-clear, glsl:VERT,FRAG"));
+  CHECK(catalog.name_list().ends_with("glsl-phong-builtins, toy-clear, glsl:VERT,FRAG"));
   CHECK(catalog.vocabulary().knows("toy-clear"));
   CHECK_FALSE(catalog.vocabulary().renders_reflection("toy-clear"));
   CHECK(catalog.cannot_render("toy-clear", true).has_value());

@@ -1,5 +1,6 @@
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "harness/backends/gl_replay.h"
 #include "harness/backends/glsl_program.h"
@@ -57,10 +58,23 @@ std::optional<std::string> read_text(const std::string& path) {
   return text.str();
 }
 
+// The catalog's name of each built-in program (harness/backends/catalog.cpp).
+std::string builtin_backend_name(BuiltinProgram program) {
+  switch (program) {
+    case BuiltinProgram::gouraud:
+      return "glsl-gouraud";
+    case BuiltinProgram::phong:
+      return "glsl-phong";
+    case BuiltinProgram::phong_builtins:
+      return "glsl-phong-builtins";
+  }
+  throw std::logic_error("no such built-in program");
+}
+
 }  // namespace
 
 std::unique_ptr<Backend> make_glsl_backend(BuiltinProgram program) {
-  const std::string name = program == BuiltinProgram::phong ? "glsl-phong" : "glsl-gouraud";
+  const std::string name = builtin_backend_name(program);
   return std::make_unique<GlslBackend>(
       name, [program](std::string&) { return std::optional(builtin_program(program)); }, true);
 }

@@ -19,7 +19,7 @@ std::unique_ptr<Backend> make_osmesa_backend(GalliumDriver driver);
 // egl: fixed function through EGL without a surface; device as in egl_context.h.
 std::unique_ptr<Backend> make_egl_backend(std::optional<int> device = std::nullopt);
 
-// glsl-gouraud, glsl-phong: harness/shaders/ on OSMesa llvmpipe.
+// glsl-gouraud, glsl-phong, glsl-phong-builtins: harness/shaders/ on OSMesa llvmpipe.
 std::unique_ptr<Backend> make_glsl_backend(BuiltinProgram program);
 
 // glsl:VERT,FRAG: a user's pair, read from the files at render time (a missing file is a

@@ -50,6 +50,7 @@ std::vector<std::unique_ptr<Backend>> llvmpipe_backends() {
   b.push_back(make_egl_backend());
   b.push_back(make_glsl_backend(BuiltinProgram::gouraud));
   b.push_back(make_glsl_backend(BuiltinProgram::phong));
+  b.push_back(make_glsl_backend(BuiltinProgram::phong_builtins));
   return b;
 }
 

@@ -1,10 +1,10 @@
 // glconform view CASE [--backend B] [--diff] [--frames N] [--screenshot OUT.png]
 //
 // An interactive window showing the case as the chosen backend renders it, reloaded whenever
-// the file changes on disk (its modification time is polled every frame). Keys: 1-9 choose the
-// backend (the list is printed on stderr), D toggles the diff against the double reference of
-// the same shading, Esc quits. Exit 0 on quit or after --frames; 2 for bad input (a bad case
-// at start-up, a bad option); 3 when there is no display to open a window on.
+// the file changes on disk (its modification time is polled every frame). Keys: 1-9 and 0 (the
+// tenth) choose the backend (the list is printed on stderr), D toggles the diff against the double
+// reference of the same shading, Esc quits. Exit 0 on quit or after --frames; 2 for bad input (a
+// bad case at start-up, a bad option); 3 when there is no display to open a window on.
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
@@ -30,8 +30,8 @@ constexpr const char* kUsage =
 void print_keys() {
   std::fprintf(stderr, "view: keys: ");
   const auto& names = known_backend_names();
-  for (std::size_t i = 0; i < names.size() && i < 9; ++i)
-    std::fprintf(stderr, "%zu %s, ", i + 1, names[i].c_str());
+  for (std::size_t i = 0; i < names.size() && i < 10; ++i)
+    std::fprintf(stderr, "%zu %s, ", (i + 1) % 10, names[i].c_str());
   std::fprintf(stderr, "D diff against the reference, Esc quit\n");
 }
 
@@ -43,8 +43,9 @@ void on_key(GLFWwindow* window, int key, int, int action, int) {
     glfwSetWindowShouldClose(window, GLFW_TRUE);
   } else if (key == GLFW_KEY_D) {
     session->toggle_diff();
-  } else if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9) {
-    const std::size_t i = static_cast<std::size_t>(key - GLFW_KEY_1);
+  } else if (key >= GLFW_KEY_0 && key <= GLFW_KEY_9) {
+    // 1 is the first name, 9 the ninth, 0 the tenth, as on the keyboard's row.
+    const std::size_t i = key == GLFW_KEY_0 ? 9 : static_cast<std::size_t>(key - GLFW_KEY_1);
     if (i < names.size()) session->set_backend(names[i]);
   }
 }

@@ -41,7 +41,8 @@ TEST_CASE("a case that states nothing compares every Mesa path with the referenc
   CHECK(rows(plan_comparisons(case_of("default", kLitSphere), {})) ==
         std::vector<std::string>{
             "reference ~ osmesa", "reference ~ egl", "reference ~ glsl-gouraud",
-            "reference[softpipe] ~ osmesa-softpipe", "reference-phong ~ glsl-phong"});
+            "reference[softpipe] ~ osmesa-softpipe", "reference-phong ~ glsl-phong",
+            "reference-phong ~ glsl-phong-builtins"});
   // --backends keeps the comparisons whose backend under test is listed.
   CHECK(rows(plan_comparisons(case_of("default", kLitSphere), {"glsl-phong"})) ==
         std::vector<std::string>{"reference-phong ~ glsl-phong"});
@@ -63,7 +64,7 @@ TEST_CASE("expect.require makes a comparison with a backend that lacks it not su
             "reference ~ glsl-gouraud",
             "reference[softpipe] ~ osmesa-softpipe (osmesa-softpipe lacks glsl-120, which the "
             "case requires)",
-            "reference-phong ~ glsl-phong"});
+            "reference-phong ~ glsl-phong", "reference-phong ~ glsl-phong-builtins"});
   const std::string two = std::string(kLitSphere) +
                           "expect: {require: [per-fragment-lighting], compare: [{expected: "
                           "reference-phong, actual: reference-phong-float}]}\n";
