@@ -124,7 +124,8 @@ TEST_CASE("run: an interrupted run leaves a valid partial report") {
     return;
   }
   CHECK_FALSE(json["complete"].as<bool>());
-  CHECK(json["results"].size() == static_cast<std::size_t>(2 * done));
+  // Per case: the two comparisons, and the built-in state probe that glsl-phong brings.
+  CHECK(json["results"].size() == static_cast<std::size_t>(3 * done));
   CHECK_THAT(read_text(dir / "out/report.html"), Catch::Contains("INCOMPLETE"));
 }
 

@@ -29,14 +29,6 @@ GLenum gl_primitive(Primitive p) {
   return GL_TRIANGLES;
 }
 
-void load_matrix(const GlApi& gl, GLenum mode, const glm::dmat4& m) {
-  std::array<float, 16> f{};
-  const double* column_major = glm::value_ptr(m);
-  for (int i = 0; i < 16; ++i) f[i] = static_cast<float>(column_major[i]);
-  gl.glMatrixMode(mode);
-  gl.glLoadMatrixf(f.data());
-}
-
 void send_vertices(const GlApi& gl, const Draw& draw) {
   gl.glBegin(gl_primitive(draw.primitive));
   for (const Vertex& v : draw.vertices) {
@@ -66,9 +58,7 @@ std::optional<RenderFailure> replay_draws(const GlApi& gl, const Scene& scene,
                                           const BeforeDraw& before_draw) {
   for (std::size_t i = 0; i < scene.draws.size(); ++i) {
     const Draw& draw = scene.draws[i];
-    if (auto f = replay_state(gl, draw.state)) return f;
-    load_matrix(gl, GL_PROJECTION, draw.projection);
-    load_matrix(gl, GL_MODELVIEW, draw.modelview);
+    if (auto f = replay_draw_state(gl, draw)) return f;
     if (before_draw) before_draw(gl, draw);
     if (auto f = check_gl_error(gl, "draw " + std::to_string(i) + " set-up")) return f;
     send_vertices(gl, draw);
@@ -78,6 +68,13 @@ std::optional<RenderFailure> replay_draws(const GlApi& gl, const Scene& scene,
 }
 
 }  // namespace
+
+std::optional<RenderFailure> replay_draw_state(const GlApi& gl, const Draw& draw) {
+  if (auto f = replay_state(gl, draw.state)) return f;
+  load_matrix(gl, GL_PROJECTION, draw.projection);
+  load_matrix(gl, GL_MODELVIEW, draw.modelview);
+  return std::nullopt;
+}
 
 RenderResult replay_scene(const GlContext& context, const Scene& scene,
                           const BeforeDraw& before_draw) {

@@ -20,6 +20,11 @@ using BeforeDraw = std::function<void(const GlApi& gl, const Draw& draw)>;
 RenderResult replay_scene(const GlContext& context, const Scene& scene,
                           const BeforeDraw& before_draw = {});
 
+// What the replay sends before a draw's vertices: its fixed-function state (replay_state), then
+// its projection and modelview, leaving the modelview matrix mode current. The built-in state
+// probe (harness/builtins/) sends the same, so that it reads what the draw's program reads.
+std::optional<RenderFailure> replay_draw_state(const GlApi& gl, const Draw& draw);
+
 // A render that failed before or without an image.
 inline RenderResult failed_render(RenderFailure failure, std::string renderer = {},
                                   std::string version = {}) {

@@ -101,6 +101,11 @@ void replay_enables(const GlApi& gl, const FixedFunctionState& s) {
 
 }  // namespace
 
+void load_matrix(const GlApi& gl, GLenum mode, const glm::dmat4& m) {
+  gl.glMatrixMode(mode);
+  gl.glLoadMatrixf(to_float(m).data());
+}
+
 std::optional<RenderFailure> check_gl_error(const GlApi& gl, const std::string& what) {
   std::string errors;
   for (GLenum e = gl.glGetError(); e != GL_NO_ERROR; e = gl.glGetError())

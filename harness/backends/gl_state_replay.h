@@ -14,6 +14,9 @@ namespace glc {
 // the error glGetError reported after it, e.g. "glLightfv/glLightf(GL_LIGHT3): GL_INVALID_VALUE".
 std::optional<RenderFailure> replay_state(const GlApi& gl, const FixedFunctionState& state);
 
+// glMatrixMode(mode), then glLoadMatrixf of m rounded to float.
+void load_matrix(const GlApi& gl, GLenum mode, const glm::dmat4& m);
+
 // glGetError after `what`; GL keeps one error flag per kind, so it is drained completely.
 std::optional<RenderFailure> check_gl_error(const GlApi& gl, const std::string& what);
 

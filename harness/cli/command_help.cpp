@@ -10,7 +10,10 @@ const char* const kRunHelp = R"(usage: glconform run [PATHS...] [options]
 Renders every case under PATHS (files or folders; default: the cases root) on every backend it
 compares, compares each pair, prints progress and a summary table, and writes DIR/report.html
 and DIR/results.json. Every case is loaded first: one bad case stops the run before anything
-renders. Mesa renders run in child processes with a 30 s limit each.
+renders. Mesa renders run in child processes with a 30 s limit each. A case compared on a GL
+backend also gets its GLSL built-in uniforms read back at every draw and checked against the
+spec's values, as the record "spec vs builtin-state" (docs/builtin-state.md); with --backends,
+only when a GLSL backend is listed.
 
 options:
   --backends A,B     only these backends (default: every backend each case compares)
@@ -23,9 +26,11 @@ options:
   -h, --help         this text
 
 exit: 0 every comparison passed or failed as a recorded known deviation; 1 any failure (a
-      hand-derived probe included: probe-fail), crash, timeout or unexpected pass; 2 bad input (options or a case), nothing written; 4 a file
-      of the report (results.json, report.html, the JUnit file, an image) could not be
-      written, e.g. on a full disk: the file and the error are printed, and the run stops
+      hand-derived probe included: probe-fail; a built-in uniform off its spec value and not a
+      recorded deviation), crash, timeout or unexpected pass; 2 bad input (options or a case),
+      nothing written; 4 a file of the report (results.json, report.html, the JUnit file, an
+      image) could not be written, e.g. on a full disk: the file and the error are printed,
+      and the run stops
 )";
 
 const char* const kRenderHelp = R"(usage: glconform render CASE --backend B -o OUT.png [options]
@@ -124,7 +129,7 @@ const char* const kViewHelp = R"(usage: glconform view CASE [options]
 
 Opens a window showing the case as a backend renders it, 1:1, and reloads the case whenever its
 file changes (a bad edit keeps the last good image and prints the error). Needs an X display.
-keys: 1-9 choose a backend, D toggles the diff against the reference, Esc quits.
+keys: 1-9 and 0 choose a backend (0 the tenth), D toggles the diff against the reference, Esc quits.
 
 options:
   --backend B        the backend shown first (default: reference)

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "harness/backends/catalog.h"
+#include "harness/builtins/readback_file.h"
 #include "harness/image/png_io.h"
 #include "harness/image/raw_image.h"
 #include "harness/isolation/child_process.h"
@@ -45,7 +46,9 @@ bool starts_with(const std::string& s, const char* prefix) {
 
 // What one worker left: its info file and image for a normal exit, its stderr otherwise. The
 // worker writes the raw image format; a stand-in program (a test's) may leave a PNG instead.
-RenderResult collect(int status, const std::string& dir, const std::string& child_stderr) {
+// With --probe builtin-state the worker leaves builtins.txt instead of an image.
+RenderResult collect(int status, const std::string& dir, const std::string& child_stderr,
+                     bool builtin_state, std::optional<BuiltinReadback>& readback) {
   if (WIFSIGNALED(status))
     return failure(Kind::crash, with_stderr(signal_text(status), child_stderr));
   const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -60,6 +63,12 @@ RenderResult collect(int status, const std::string& dir, const std::string& chil
     return failure(Kind::other, with_stderr("the render reported success, then exited with code " +
                                                 std::to_string(code),
                                             child_stderr));
+  if (!info->failure && builtin_state) {
+    readback = read_builtin_readback(dir + "/builtins.txt");
+    if (!readback)
+      info->failure = RenderFailure{Kind::other, "the probe left no readable builtins.txt"};
+    return *info;
+  }
   if (!info->failure) {
     try {
       const std::string raw = dir + "/image.rgba";
@@ -73,7 +82,8 @@ RenderResult collect(int status, const std::string& dir, const std::string& chil
 
 struct WorkerResult {
   RenderResult result;
-  std::vector<double> timed_seconds;  // with a repeat: each timed render's
+  std::vector<double> timed_seconds;          // with a repeat: each timed render's
+  std::optional<BuiltinReadback> readback{};  // with --probe builtin-state
 };
 
 std::vector<double> read_times(const std::string& path) {
@@ -86,9 +96,10 @@ std::vector<double> read_times(const std::string& path) {
 // Starts the worker for `request` (its result_dir a fresh TempDir) and waits at most `timeout`.
 WorkerResult run_worker(WorkerRequest request, const IsolationOptions& options, double timeout) {
   if (find_backend(request.backend) == nullptr)
-    return {failure(Kind::other, unknown_backend(request.backend)), {}};
+    return {failure(Kind::other, unknown_backend(request.backend)), {}, {}};
   const TempDir dir("glconform-render");
-  if (dir.path().empty()) return {failure(Kind::other, "cannot make a temporary directory"), {}};
+  if (dir.path().empty())
+    return {failure(Kind::other, "cannot make a temporary directory"), {}, {}};
   request.result_dir = dir.path();
   request.address_space_mib = options.address_space_mib;
   request.egl_device = options.egl_device;
@@ -99,13 +110,16 @@ WorkerResult run_worker(WorkerRequest request, const IsolationOptions& options, 
   add_worker_sanitizer_options(env, options.address_space_mib);
   const auto start = std::chrono::steady_clock::now();
   const ChildOutcome child = run_child(std::move(args), std::move(env), dir.path(), timeout);
-  if (!child.start_error.empty()) return {failure(Kind::other, child.start_error), {}};
+  if (!child.start_error.empty()) return {failure(Kind::other, child.start_error), {}, {}};
   if (!child.wait_status)
     return {failure(Kind::timeout, with_stderr("no result after " + seconds_text(timeout) +
                                                    " s; the render was killed",
                                                child.stderr_text)),
+            {},
             {}};
-  WorkerResult w{collect(*child.wait_status, dir.path(), child.stderr_text), {}};
+  WorkerResult w;
+  w.result =
+      collect(*child.wait_status, dir.path(), child.stderr_text, request.builtin_state, w.readback);
   if (w.result.seconds == 0)
     w.result.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -165,6 +179,24 @@ RenderResult render_isolated(const std::string& case_path, const std::string& ba
 
 RenderResult render_isolated(WorkerRequest request, const IsolationOptions& options) {
   return run_worker(std::move(request), options, options.timeout_seconds).result;
+}
+
+ReadbackOrFailure probe_builtin_state_isolated(const std::string& case_path,
+                                               const IsolationOptions& options) {
+  WorkerRequest request;
+  request.case_path = case_path;
+  request.backend = std::string(kBuiltinProbeBackend);
+  request.builtin_state = true;
+  WorkerResult w = run_worker(std::move(request), options, options.timeout_seconds);
+  ReadbackOrFailure out;
+  if (w.result.failure) {
+    out.failure = std::move(w.result.failure);
+    return out;
+  }
+  out.readback = std::move(w.readback);
+  out.readback->renderer = w.result.renderer;
+  out.readback->version = w.result.version;
+  return out;
 }
 
 TimedRender time_isolated(const std::string& case_path, const std::string& backend, int repeat,

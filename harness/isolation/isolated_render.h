@@ -13,8 +13,10 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "harness/backends/backend.h"
+#include "harness/builtins/builtin_readback.h"
 #include "harness/isolation/timing.h"
 #include "harness/isolation/worker_request.h"
 
@@ -44,6 +46,13 @@ RenderResult render_isolated(const std::string& case_path, const std::string& ba
 // The same for a request that says more (a reference's coverage profile); its result_dir and
 // the bounds are the options'.
 RenderResult render_isolated(WorkerRequest request, const IsolationOptions& options = {});
+
+// The backend whose environment (llvmpipe) the built-in state probe's worker runs in.
+inline constexpr std::string_view kBuiltinProbeBackend = "osmesa";
+
+// The built-in state probe (harness/builtins/) of a case in a worker, under the same bounds.
+ReadbackOrFailure probe_builtin_state_isolated(const std::string& case_path,
+                                               const IsolationOptions& options = {});
 
 // One warm-up and `repeat` timed renders in one worker, so the warm-up warms what the timed
 // renders then use; the deadline is the options' timeout for each of the repeat + 1 renders.

@@ -37,6 +37,7 @@ TEST_CASE("the worker accepts exactly the arguments the parent builds") {
   r.address_space_mib = 2048;
   r.egl_device = 1;
   r.softpipe_coverage = true;
+  r.builtin_state = true;
   const WorkerRequest back = parse_worker_arguments(worker_arguments(r));
   CHECK(back.case_path == r.case_path);
   CHECK(back.backend == r.backend);
@@ -48,11 +49,16 @@ TEST_CASE("the worker accepts exactly the arguments the parent builds") {
   CHECK(back.address_space_mib == 2048);
   CHECK(back.egl_device == 1);
   CHECK(back.softpipe_coverage);
+  CHECK(back.builtin_state);
   const WorkerRequest once =
       parse_worker_arguments({"c.yaml", "--backend", "osmesa", "--result", "d"});
   CHECK(once.repeat == 0);
   CHECK_FALSE(once.size);
   CHECK_FALSE(once.softpipe_coverage);
+  CHECK_FALSE(once.builtin_state);
+  CHECK_THROWS_WITH(
+      parse_worker_arguments({"c.yaml", "--backend", "osmesa", "--result", "d", "--probe", "x"}),
+      "--probe expects builtin-state, got 'x'");
   CHECK_THROWS_WITH(parse_worker_arguments({"c.yaml", "--backend", "osmesa"}),
                     "a worker needs CASE, --backend and --result");
   CHECK_THROWS_WITH(parse_size("--size", "512x0"),

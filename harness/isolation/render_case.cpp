@@ -34,4 +34,15 @@ RenderResult render_variant(const LoadedCase& loaded, const RenderVariant& varia
   }
 }
 
+ReadbackOrFailure probe_builtin_state(const LoadedCase& loaded) {
+  try {
+    return probe_builtin_state_isolated(loaded.path);
+  } catch (const std::exception& e) {
+    ReadbackOrFailure out;
+    out.failure =
+        RenderFailure{RenderFailure::Kind::other, std::string("builtin-state: ") + e.what()};
+    return out;
+  }
+}
+
 }  // namespace glc

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "harness/backends/backend.h"
+#include "harness/builtins/builtin_readback.h"
 #include "harness/case/load_case.h"
 
 namespace glc {
@@ -26,5 +27,8 @@ struct RenderVariant {
 };
 
 RenderResult render_variant(const LoadedCase& loaded, const RenderVariant& variant);
+
+// The built-in state probe of the case (harness/builtins/), in a worker under the same bounds.
+ReadbackOrFailure probe_builtin_state(const LoadedCase& loaded);
 
 }  // namespace glc

@@ -5,6 +5,8 @@
 #include <stdexcept>
 
 #include "harness/backends/catalog.h"
+#include "harness/builtins/builtin_readback.h"
+#include "harness/builtins/readback_file.h"
 #include "harness/case/load_case.h"
 #include "harness/image/raw_image.h"
 #include "harness/isolation/child_process.h"
@@ -39,6 +41,23 @@ RenderResult render(Backend& backend, const Scene& scene, const WorkerRequest& r
   return r;
 }
 
+// The built-in state probe's side of the protocol: builtins.txt and info.txt.
+int probe_builtin_state(const Scene& scene, const std::string& dir) {
+  const ReadbackOrFailure r = read_builtin_state(scene);
+  RenderResult info;
+  info.failure = r.failure;
+  if (r.readback) {
+    info.renderer = r.readback->renderer;
+    info.version = r.readback->version;
+    write_builtin_readback(dir + "/builtins.txt", *r.readback);
+  }
+  write_render_info(dir + "/info.txt", info);
+  if (!info.failure) return kOk;
+  std::fprintf(stderr, "builtin-state: %s: %s\n", failure_kind_name(info.failure->kind),
+               info.failure->message.c_str());
+  return info.failure->kind == RenderFailure::Kind::not_supported ? kNotSupported : kFailed;
+}
+
 }  // namespace
 
 int worker_main(const std::vector<std::string>& args) {
@@ -61,9 +80,10 @@ int worker_main(const std::vector<std::string>& args) {
   apply_size(loaded.scene, request.size);
   try {
     limit_own_address_space(request.address_space_mib);  // before Mesa is loaded
+    const std::string dir = request.result_dir;
+    if (request.builtin_state) return probe_builtin_state(loaded.scene, dir);
     std::vector<double> timed_seconds;
     const RenderResult result = render(*backend, loaded.scene, request, timed_seconds);
-    const std::string dir = request.result_dir;
     if (!result.failure) {
       if (request.repeat > 0) write_times(dir + "/times.txt", timed_seconds);
       write_raw_image(dir + "/image.rgba", *result.image);

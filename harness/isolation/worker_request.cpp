@@ -49,6 +49,10 @@ std::vector<std::string> worker_arguments(const WorkerRequest& r) {
     args.push_back("--coverage");
     args.push_back("softpipe");
   }
+  if (r.builtin_state) {
+    args.push_back("--probe");
+    args.push_back("builtin-state");
+  }
   if (r.egl_device) {
     args.push_back("--egl-device");
     args.push_back(std::to_string(*r.egl_device));
@@ -83,6 +87,10 @@ WorkerRequest parse_worker_arguments(const std::vector<std::string>& args) {
       if (v != "softpipe" && v != "llvmpipe")
         throw std::invalid_argument("--coverage expects llvmpipe or softpipe, got '" + v + "'");
       r.softpipe_coverage = v == "softpipe";
+    } else if (a == "--probe") {
+      if (v != "builtin-state")
+        throw std::invalid_argument("--probe expects builtin-state, got '" + v + "'");
+      r.builtin_state = true;
     } else if (a == "--egl-device") {
       const std::optional<long> device = whole_number(v);
       if (!device || *device < 0)

@@ -1,11 +1,14 @@
 // The one protocol between glconform and its render workers (docs/architecture.md "Isolation of
 // Mesa renders"). The parent starts `PROGRAM worker CASE --backend B --result DIR [--repeat N]
-// [--size WxH] [--address-space-mib N] [--egl-device N] [--coverage softpipe]`, PROGRAM being
+// [--size WxH] [--address-space-mib N] [--egl-device N] [--coverage softpipe]
+// [--probe builtin-state]`, PROGRAM being
 // glconform-worker beside the executable (it starts without OpenImageIO) or glconform itself; the
 // worker leaves in DIR
 //   info.txt     status, renderer, version, seconds, message (render_info.h);
 //   image.rgba   the (last) image (harness/image/raw_image.h);
-//   times.txt    with --repeat N: one line of seconds per timed render, the warm-up left out.
+//   times.txt    with --repeat N: one line of seconds per timed render, the warm-up left out;
+//   builtins.txt with --probe builtin-state, instead of the image: the GL's built-in uniforms at
+//                each draw (harness/builtins/readback_file.h), read in the backend's environment.
 // The arguments are built and parsed here only, so the child accepts exactly what the parent
 // passes.
 #pragma once
@@ -27,6 +30,7 @@ struct WorkerRequest {
   long address_space_mib = 4096;        // the worker's RLIMIT_AS, set before Mesa is loaded
   std::optional<int> egl_device;        // egl only: render on EGL device N
   bool softpipe_coverage = false;       // a reference only: with softpipe's coverage rules
+  bool builtin_state = false;           // probe the built-in uniforms instead of rendering
 };
 
 // The arguments after `PROGRAM worker`.

@@ -54,6 +54,21 @@ std::string render_line(const char* side, const RenderInfo& r) {
          number_text(r.seconds * 1000, 1) + " ms)\n";
 }
 
+// The probe's mismatches, known ones and stale records, at most 12 lines of each.
+std::string builtin_state_lines(const BuiltinStateRecord& b) {
+  std::string text;
+  const auto lines = [&](const char* what, const std::vector<std::string>& list) {
+    for (std::size_t i = 0; i < list.size() && i < 12; ++i) text += what + list[i] + "\n";
+    if (list.size() > 12)
+      text += what + std::string("... and ") + std::to_string(list.size() - 12) +
+              " more (results.json)\n";
+  };
+  lines("mismatch: ", b.mismatches);
+  lines("known: ", b.known);
+  lines("stale record: ", b.stale);
+  return text;
+}
+
 std::string details(const ComparisonRecord& r) {
   std::string text = r.message + "\n";
   if (r.compared)
@@ -62,6 +77,7 @@ std::string details(const ComparisonRecord& r) {
             number_text(r.compare_seconds * 1000, 1) + " ms\n";
   if (!r.deviation_reason.empty())
     text += "known deviation: " + r.deviation_reason + "\nevidence: " + r.deviation_evidence + "\n";
+  if (r.builtin_state) text += builtin_state_lines(*r.builtin_state);
   return text + render_line("expected", r.expected) + render_line("actual", r.actual);
 }
 

@@ -91,6 +91,33 @@ Json probes_json(const std::vector<ProbeRecord>& probes) {
   return list;
 }
 
+Json builtin_state_json(const std::optional<BuiltinStateRecord>& b) {
+  if (!b) return Json::null();
+  Json j = Json::object();
+  j.set("members", Json::number(b->members));
+  j.set("draws", Json::number(b->draws));
+  j.set("checked", Json::number(b->checked));
+  j.set("matched", Json::number(b->matched));
+  j.set("not_derived", Json::number(b->undefined));
+  j.set("mismatches", string_array(b->mismatches));
+  j.set("known", string_array(b->known));
+  j.set("stale", string_array(b->stale));
+  Json per_member = Json::array();
+  for (const BuiltinMemberRecord& m : b->per_member) {
+    Json e = Json::object();
+    e.set("member", Json::string(m.member));
+    e.set("checked", Json::number(m.checked));
+    e.set("not_derived", Json::number(m.undefined));
+    e.set("mismatches", Json::number(m.mismatches));
+    e.set("known", Json::number(m.known));
+    e.set("max_ulps", Json::number(static_cast<double>(m.max_ulps)));
+    e.set("max_bound_used", Json::number(m.max_bound_used));
+    per_member.push(std::move(e));
+  }
+  j.set("per_member", std::move(per_member));
+  return j;
+}
+
 Json record_json(const ComparisonRecord& r) {
   const CaseInfo& c = r.case_info;
   Json j = Json::object();
@@ -110,6 +137,7 @@ Json record_json(const ComparisonRecord& r) {
   j.set("heatmap", text_or_null(r.heatmap));
   j.set("error_mask", text_or_null(r.error_mask));
   j.set("probes", probes_json(r.probes));
+  j.set("builtin_state", builtin_state_json(r.builtin_state));
   Json deviation = Json::null();
   if (!r.deviation_reason.empty()) {
     deviation = Json::object();

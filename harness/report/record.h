@@ -1,6 +1,7 @@
 // What a run produced, as plain data every report writer reads (JSON, JUnit, HTML, terminal).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,32 @@ struct ProbeRecord {
   std::string text() const;
 };
 
+// One member of the built-in state probe (docs/builtin-state.md) over a case's draws.
+struct BuiltinMemberRecord {
+  std::string member;         // "gl_LightSource[0].halfVector"
+  int checked = 0;            // draws where the spec derives it
+  int undefined = 0;          // draws where it does not
+  int mismatches = 0;         // unexplained
+  int known = 0;              // predicted by a recorded Mesa deviation
+  long long max_ulps = 0;     // the largest distance to the spec's value, in floats
+  double max_bound_used = 0;  // where it matched: the largest share of its bound used
+};
+
+// The built-in state probe of one case: the GL's built-in uniforms at every draw against the
+// spec's values (harness/builtins/). Each line names the member, the draw, both values and the
+// bound.
+struct BuiltinStateRecord {
+  int members = 0;
+  int draws = 0;
+  int checked = 0;
+  int matched = 0;
+  int undefined = 0;
+  std::vector<std::string> mismatches{};
+  std::vector<std::string> known{};
+  std::vector<std::string> stale{};  // recorded deviations the GL did not show
+  std::vector<BuiltinMemberRecord> per_member{};
+};
+
 struct ComparisonRecord {
   CaseInfo case_info;
   Tolerance tolerance;
@@ -57,7 +84,8 @@ struct ComparisonRecord {
   std::string error_mask;
   std::string deviation_reason;  // set when the case records a known deviation for `actual`
   std::string deviation_evidence;
-  std::vector<ProbeRecord> probes;  // every probe on each side that has an image
+  std::vector<ProbeRecord> probes;                  // every probe on each side that has an image
+  std::optional<BuiltinStateRecord> builtin_state;  // the record of the built-in state probe
 
   std::string pair() const { return expected.variant + " vs " + actual.variant; }
 };

@@ -1,1 +1,1 @@
-glc_folder_library(glc_suite LINK glc_isolation glc_report glc_compare glc_case glc_image)
+glc_folder_library(glc_suite LINK glc_isolation glc_builtins glc_report glc_compare glc_case glc_image)

@@ -6,8 +6,12 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <set>
 
 #include "harness/backends/catalog.h"
+#include "harness/builtins/builtin_check.h"
+#include "harness/builtins/builtin_deviations.h"
+#include "harness/builtins/builtin_members.h"
 #include "harness/compare/heatmap.h"
 #include "harness/compare/probes.h"
 #include "harness/image/png_io.h"
@@ -244,6 +248,83 @@ ComparisonRecord judge(const PlannedCase& planned, const PlannedComparison& p,
   return rec;
 }
 
+BuiltinStateRecord builtin_state_record(const BuiltinCheck& check) {
+  BuiltinStateRecord b;
+  b.members = check.members;
+  b.draws = check.draws;
+  b.checked = check.checked;
+  b.matched = check.matched;
+  b.undefined = check.undefined;
+  for (const BuiltinMismatch& m : check.mismatches) b.mismatches.push_back(m.text());
+  for (const BuiltinMismatch& m : check.known) b.known.push_back(m.text());
+  b.stale = check.stale;
+  const std::vector<BuiltinMember>& members = builtin_members();
+  for (std::size_t i = 0; i < check.per_member.size() && i < members.size(); ++i) {
+    const BuiltinMemberStats& s = check.per_member[i];
+    b.per_member.push_back({members[i].name, s.checked, s.undefined, s.mismatches, s.known,
+                            s.max_ulps, s.max_bound_used});
+  }
+  return b;
+}
+
+// The built-in state probe as one more record of the case: the spec's values (expected)
+// against what the GL's built-in uniforms held (actual), docs/builtin-state.md. An unexplained
+// mismatch fails it, a recorded deviation alone makes it expected-fail, and a recorded
+// deviation the GL did not show makes it an unexpected pass.
+ComparisonRecord judge_builtin_state(const PlannedCase& planned) {
+  ComparisonRecord rec;
+  rec.case_info = case_info_of(planned.loaded);
+  rec.tolerance = Tolerance{0, 0};
+  rec.expected.variant = "spec";
+  rec.expected.renderer = "GLSL 1.20 7.5, derived in double";
+  rec.actual.variant = "builtin-state";
+  const ReadbackOrFailure r = probe_builtin_state(planned.loaded);
+  if (r.failure) {
+    rec.status = failure_status(r.failure->kind);
+    rec.message =
+        std::string("builtin-state ") + kind_name(r.failure->kind) + ": " + r.failure->message;
+    rec.actual.failure = rec.message;
+    return rec;
+  }
+  rec.actual.renderer = r.readback->renderer;
+  rec.actual.version = r.readback->version;
+  const BuiltinCheck check = check_builtin_state(planned.loaded.scene, *r.readback);
+  rec.builtin_state = builtin_state_record(check);
+  rec.message = std::to_string(check.checked) + " members checked over " +
+                std::to_string(check.draws) + (check.draws == 1 ? " draw" : " draws") + ", " +
+                std::to_string(check.mismatches.size()) + " unexplained mismatches, " +
+                std::to_string(check.known.size()) + " known, " + std::to_string(check.undefined) +
+                " not derived by the spec";
+  if (!check.shape_error.empty()) {
+    rec.status = Status::fail;
+    rec.message = "builtin-state: " + check.shape_error;
+  } else if (!check.mismatches.empty()) {
+    rec.status = Status::fail;
+    rec.message = check.mismatches.front().text() + "; " + rec.message;
+  } else if (!check.stale.empty()) {
+    rec.status = Status::unexpected_pass;
+    rec.message = "recorded deviation " + check.stale.front() +
+                  " no longer reproduces at every draw it predicts; " + rec.message;
+  } else if (!check.known.empty()) {
+    rec.status = Status::expected_fail;
+    std::set<std::string> ids;
+    for (const BuiltinMismatch& m : check.known) ids.insert(m.deviation);
+    for (const std::string& id : ids) {
+      for (const BuiltinDeviation* d = builtin_deviations_begin(); d != builtin_deviations_end();
+           ++d)
+        if (d->id == id) {
+          rec.deviation_reason +=
+              (rec.deviation_reason.empty() ? "" : "; ") + std::string(d->reason);
+          rec.deviation_evidence +=
+              (rec.deviation_evidence.empty() ? "" : "; ") + std::string(d->evidence);
+        }
+    }
+  } else {
+    rec.status = Status::pass;
+  }
+  return rec;
+}
+
 }  // namespace
 
 CaseResult run_case(const PlannedCase& planned, const std::string& out_dir) {
@@ -253,6 +334,7 @@ CaseResult run_case(const PlannedCase& planned, const std::string& out_dir) {
     renders.emplace(v, render_and_save(planned.loaded, v, out_dir, out.unwritten));
   for (const PlannedComparison& p : planned.comparisons)
     out.records.push_back(judge(planned, p, renders, out_dir, out.unwritten));
+  if (planned.builtin_state) out.records.push_back(judge_builtin_state(planned));
   return out;
 }
 

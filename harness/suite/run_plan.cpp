@@ -107,6 +107,12 @@ std::vector<PlannedCase> plan_run(const RunSelection& s) {
     throw std::invalid_argument("--filter '" + s.filter +
                                 "' is not a regular expression: " + e.what());
   }
+  bool builtin_state = s.backends.empty();
+  for (const std::string& b : s.backends) {
+    const CatalogRow* row = find_backend(b);
+    builtin_state = builtin_state || std::find(row->capabilities.begin(), row->capabilities.end(),
+                                               "glsl-120") != row->capabilities.end();
+  }
   std::vector<PlannedCase> plan;
   for (const std::string& file : discover_case_files(s.paths)) {
     LoadedCase loaded = load_case(file, s.cases_root, backend_vocabulary());
@@ -114,7 +120,13 @@ std::vector<PlannedCase> plan_run(const RunSelection& s) {
     if (!in_shard(loaded.name, s.shard_index, s.shard_count)) continue;
     std::vector<PlannedComparison> comparisons = plan_comparisons(loaded, s.backends);
     if (comparisons.empty()) continue;  // --backends left nothing to compare
-    plan.push_back({std::move(loaded), std::move(comparisons)});
+    // The probe reads the GL's state: a case compared on CPU references only has none to read.
+    const bool on_gl =
+        std::any_of(comparisons.begin(), comparisons.end(), [](const PlannedComparison& p) {
+          const CatalogRow* row = find_backend(p.actual.backend);
+          return row && row->kind != BackendKind::reference;
+        });
+    plan.push_back({std::move(loaded), std::move(comparisons), builtin_state && on_gl});
   }
   return plan;
 }

@@ -25,6 +25,10 @@ struct PlannedComparison {
 struct PlannedCase {
   LoadedCase loaded;
   std::vector<PlannedComparison> comparisons;
+  // Whether the built-in state probe runs (docs/builtin-state.md): for a case compared on a GL
+  // backend, in a run of every backend or of a selection that holds a GLSL backend (capability
+  // glsl-120), whose programs read the built-ins.
+  bool builtin_state = false;
 
   // Each variant the comparisons need, once: a render is reused by every comparison using it.
   std::vector<RenderVariant> renders() const;

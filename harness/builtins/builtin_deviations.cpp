@@ -1,0 +1,133 @@
+#include "harness/builtins/builtin_deviations.h"
+
+#include <array>
+
+#include <glm/glm.hpp>
+
+#include "harness/builtins/builtin_expected.h"
+
+namespace glc {
+namespace {
+
+// Light `light`'s position in eye coordinates as the GL computes it in float at glLightfv.
+glm::vec4 eye_position_in_float(const Light& light) {
+  return glm::mat4(light.eye_from_specification) * glm::vec4(light.position);
+}
+
+// Mesa stores halfVector when glLightfv(GL_POSITION) changes the eye-space position, and never
+// otherwise: until a draw gives the light a position other than the initial (0, 0, 1, 0), the
+// member keeps the zeros the context started with.
+bool half_vector_never_computed(const BuiltinMember& member, const Scene& scene, std::size_t draw) {
+  if (member.quantity != BuiltinQuantity::light_half_vector) return false;
+  for (std::size_t d = 0; d <= draw; ++d) {
+    const Light& light = scene.draws[d].state.lights[static_cast<std::size_t>(member.light)];
+    if (eye_position_in_float(light) != glm::vec4(0, 0, 1, 0)) return false;
+  }
+  return true;
+}
+
+// Mesa clamps the stored cosine at 0, so a cutoff of 180 (cos = -1) reads 0.
+bool cos_cutoff_clamped(const BuiltinMember& member, const Scene& scene, std::size_t draw) {
+  if (member.quantity != BuiltinQuantity::light_spot_cos_cutoff) return false;
+  return scene.draws[draw].state.lights[static_cast<std::size_t>(member.light)].spot_cutoff ==
+         180.0;
+}
+
+glm::vec4 first_color(const Scene& scene, std::size_t draw) {
+  const Draw& d = scene.draws[draw];
+  return d.vertices.empty() ? glm::vec4(1) : glm::vec4(d.vertices.front().color);
+}
+
+bool depends_on_material(BuiltinQuantity q) {
+  using Q = BuiltinQuantity;
+  switch (q) {
+    case Q::material_emission:
+    case Q::material_ambient:
+    case Q::material_diffuse:
+    case Q::material_specular:
+    case Q::light_model_product_scene_color:
+    case Q::light_product_ambient:
+    case Q::light_product_diffuse:
+    case Q::light_product_specular:
+      return true;
+    default:
+      return false;
+  }
+}
+
+// Measured: Mesa applies the current colour to the material when glColor changes the colour,
+// and not when glEnable(GL_COLOR_MATERIAL) follows glMaterialfv with the colour unchanged: the
+// material built-ins then keep the glMaterialfv values. The replay sends the materials with
+// colour material off before every draw (gl_state_replay.h), so a draw whose colour is the
+// one already current (the previous draw's, or the initial (1, 1, 1, 1)) reads the glMaterial
+// values wherever they differ from the colour.
+bool color_material_not_reapplied(const BuiltinMember& member, const Scene& scene,
+                                  std::size_t draw) {
+  const Draw& d = scene.draws[draw];
+  if (!d.state.enable.color_material || !depends_on_material(member.quantity)) return false;
+  const glm::vec4 previous = draw == 0 ? glm::vec4(1) : first_color(scene, draw - 1);
+  if (first_color(scene, draw) != previous) return false;
+  Draw untracked;
+  untracked.state = d.state;
+  untracked.modelview = d.modelview;
+  untracked.projection = d.projection;
+  untracked.state.enable.color_material = false;
+  const ExpectedMember spec = expected_member(member, d);
+  const ExpectedMember stale = expected_member(member, untracked);
+  return spec.value != stale.value;
+}
+
+constexpr std::array<BuiltinDeviation, 3> kDeviations = {{
+    {.id = "mesa-half-vector-default-position",
+     .reason =
+         "gl_LightSource[i].halfVector reads (0, 0, 0, 0) while the light has kept its initial "
+         "eye-space position (0, 0, 1, 0): Mesa computes the member only when glLightfv "
+         "(GL_POSITION) changes the position, and sending the same value again changes "
+         "nothing; the spec's h_i is (0, 0, 2) (unit: (0, 0, 1))",
+     .evidence =
+         "GL 2.1 2.14.1 and GLSL 1.20 7.5; measured by the probe on Mesa 22.3.6 llvmpipe; "
+         "Mesa src/mesa/main/light.c do_light(): the GL_POSITION case returns early when the "
+         "eye position is unchanged, and init_light() never sets _HalfVector",
+     .case_file = "builtins/half_vector_default_light.yaml",
+     .applies = half_vector_never_computed},
+    {.id = "mesa-spot-cos-cutoff-180",
+     .reason =
+         "gl_LightSource[i].spotCosCutoff reads 0 instead of cos(180) = -1 for a light that is "
+         "no spotlight: Mesa clamps the stored cosine at 0",
+     .evidence =
+         "GLSL 1.20 7.5 (spotCosCutoff: cos(c_rli), range [1, 0] and -1); measured by the "
+         "probe on Mesa 22.3.6 llvmpipe; Mesa src/mesa/main/light.c do_light(), GL_SPOT_CUTOFF",
+     .case_file = "builtins/half_vector_default_light.yaml",
+     .applies = cos_cutoff_clamped},
+    {.id = "mesa-color-material-not-reapplied",
+     .reason = "under GL_COLOR_MATERIAL, gl_FrontMaterial, gl_BackMaterial and the products built "
+               "from them keep the glMaterialfv values when glEnable(GL_COLOR_MATERIAL) follows "
+               "glMaterialfv and the current colour does not change before the draw; the spec's "
+               "tracked parameters follow the current colour continuously",
+     .evidence =
+         "GL 2.1 2.14.3 (the material parameters track the current colour); measured by the "
+         "probe on Mesa 22.3.6 llvmpipe: two draws of colour (1, 0.6, 0.2) read the glMaterial "
+         "diffuse (0.8, 0.8, 0.8) at the second draw, and read (0.5, 0.6, 0.2) when the second "
+         "draw's colour is (0.5, 0.6, 0.2); where in Mesa (src/mesa/main/enable.c, "
+         "src/mesa/vbo/vbo_exec_api.c) the colour is lost is not established",
+     .case_file = "builtins/color_material_unchanged_color.yaml",
+     .applies = color_material_not_reapplied},
+}};
+
+}  // namespace
+
+const BuiltinDeviation* predicted_deviation(const BuiltinMember& member, const Scene& scene,
+                                            std::size_t draw) {
+  for (const BuiltinDeviation& d : kDeviations)
+    if (d.applies(member, scene, draw)) return &d;
+  return nullptr;
+}
+
+const BuiltinDeviation* builtin_deviations_begin() {
+  return kDeviations.data();
+}
+const BuiltinDeviation* builtin_deviations_end() {
+  return kDeviations.data() + kDeviations.size();
+}
+
+}  // namespace glc

@@ -1,0 +1,32 @@
+// Where Mesa's built-in uniforms are known to differ from the spec (docs/mesa-notes.md
+// "Built-in uniforms"): one record per deviation, each with the state it happens in, the
+// reason, the evidence and the smallest case that shows it. The probe reports a mismatch a
+// record predicts as known, and a prediction the GL does not bear out as stale.
+#pragma once
+
+#include <cstddef>
+#include <string_view>
+
+#include "harness/builtins/builtin_members.h"
+#include "scene/scene.h"
+
+namespace glc {
+
+struct BuiltinDeviation {
+  std::string_view id{};
+  std::string_view reason{};
+  std::string_view evidence{};
+  std::string_view case_file{};  // under cases/
+  // Whether the deviation shows in `member` at draw `draw` of `scene`.
+  bool (*applies)(const BuiltinMember& member, const Scene& scene, std::size_t draw) = nullptr;
+};
+
+// The record that predicts a mismatch of `member` at that draw, or nullptr.
+const BuiltinDeviation* predicted_deviation(const BuiltinMember& member, const Scene& scene,
+                                            std::size_t draw);
+
+// Every record, for the documentation test.
+const BuiltinDeviation* builtin_deviations_begin();
+const BuiltinDeviation* builtin_deviations_end();
+
+}  // namespace glc
