@@ -16,11 +16,9 @@ namespace glc {
 namespace {
 
 std::size_t index_of(const std::string& name) {
-  const std::vector<BuiltinMember>& members = builtin_members();
-  for (std::size_t i = 0; i < members.size(); ++i)
-    if (members[i].name == name) return i;
-  FAIL("no member " << name);
-  return 0;
+  const std::optional<std::size_t> i = builtin_member_index(name);
+  if (!i) FAIL("no member " << name);
+  return *i;
 }
 
 // A GL that gives the spec's value rounded to float for every member the spec defines, and

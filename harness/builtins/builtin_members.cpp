@@ -97,4 +97,11 @@ const std::vector<BuiltinMember>& builtin_members() {
   return members;
 }
 
+std::optional<std::size_t> builtin_member_index(std::string_view name) {
+  const std::vector<BuiltinMember>& members = builtin_members();
+  for (std::size_t i = 0; i < members.size(); ++i)
+    if (members[i].name == name) return i;
+  return std::nullopt;
+}
+
 }  // namespace glc

@@ -6,7 +6,10 @@
 // spec's derivation, the report) takes the list from here.
 #pragma once
 
+#include <cstddef>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace glc {
@@ -57,5 +60,8 @@ struct BuiltinMember {
 
 // Every member, in the order of GLSL 1.20 section 7.5; the readback's texel i holds member i.
 const std::vector<BuiltinMember>& builtin_members();
+
+// The index of the member GLSL spells `name` ("gl_LightSource[0].halfVector"), or nullopt.
+std::optional<std::size_t> builtin_member_index(std::string_view name);
 
 }  // namespace glc

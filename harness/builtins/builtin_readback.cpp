@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "harness/backends/framebuffer.h"
 #include "harness/backends/gl_replay.h"
 #include "harness/backends/gl_state_replay.h"
 #include "harness/backends/glsl_program.h"
@@ -34,46 +35,6 @@ std::string fragment_shader() {
   return s;
 }
 
-// A colour-only GL_RGBA32F framebuffer object, bound while it lives; no depth buffer, so the
-// draws' depth test passes every probe point.
-class FloatTarget {
- public:
-  FloatTarget(const GlApi& gl, int width, int height) : gl_(gl), width_(width), height_(height) {
-    gl.glGenFramebuffers(1, &framebuffer_);
-    gl.glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
-    gl.glGenRenderbuffers(1, &color_);
-    gl.glBindRenderbuffer(GL_RENDERBUFFER, color_);
-    gl.glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32F, width, height);
-    gl.glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
-    complete_ = gl.glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
-  }
-  ~FloatTarget() {
-    gl_.glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    gl_.glDeleteRenderbuffers(1, &color_);
-    gl_.glDeleteFramebuffers(1, &framebuffer_);
-  }
-  FloatTarget(const FloatTarget&) = delete;
-  FloatTarget& operator=(const FloatTarget&) = delete;
-
-  bool complete() const { return complete_; }
-
-  std::vector<float> read() const {
-    std::vector<float> values(static_cast<std::size_t>(width_) * height_ * 4);
-    gl_.glFinish();
-    gl_.glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    gl_.glReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, values.data());
-    return values;
-  }
-
- private:
-  const GlApi& gl_;
-  int width_;
-  int height_;
-  GLuint framebuffer_ = 0;
-  GLuint color_ = 0;
-  bool complete_ = false;
-};
-
 // One point per member at the centre of texel (member, row), in clip coordinates. Points are
 // never culled (spec 2.14.6 culls polygons), so the draw's cull state cannot hide a texel.
 void draw_probe_points(const GlApi& gl, int members, int rows, int row) {
@@ -103,9 +64,10 @@ ReadbackOrFailure read_builtin_state(const GlContext& context, const Scene& scen
   }
   std::vector<float> values;
   {
-    FloatTarget target(gl, members, rows);
-    if (!target.complete()) {
-      out.failure = RenderFailure{Kind::not_supported, "no complete GL_RGBA32F framebuffer"};
+    // No depth buffer: the draws' depth test passes every probe point.
+    const Framebuffer target(gl, members, rows, FramebufferFormat::rgba32f);
+    if (!target.error().empty()) {
+      out.failure = RenderFailure{Kind::not_supported, target.error()};
     } else {
       gl.glDisable(GL_DITHER);
       gl.glViewport(0, 0, members, rows);
@@ -123,7 +85,7 @@ ReadbackOrFailure read_builtin_state(const GlContext& context, const Scene& scen
         draw_probe_points(gl, members, rows, d);
         out.failure = check_gl_error(gl, "built-in state probe, draw " + std::to_string(d));
       }
-      if (!out.failure) values = target.read();
+      if (!out.failure) values = target.read_floats();
     }
   }
   gl.glUseProgram(0);

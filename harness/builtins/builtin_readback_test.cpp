@@ -14,11 +14,23 @@ namespace glc {
 namespace {
 
 std::size_t index_of(const std::string& name) {
-  const std::vector<BuiltinMember>& members = builtin_members();
-  for (std::size_t i = 0; i < members.size(); ++i)
-    if (members[i].name == name) return i;
-  FAIL("no member " << name);
-  return 0;
+  const std::optional<std::size_t> i = builtin_member_index(name);
+  if (!i) FAIL("no member " << name);
+  return *i;
+}
+
+// The scene's readback, or nullopt with a warning where OSMesa llvmpipe is not available; any
+// other failure fails the test.
+std::optional<BuiltinReadback> read_or_warn(const Scene& scene) {
+  const ReadbackOrFailure r = read_builtin_state(scene);
+  if (r.failure && r.failure->kind == RenderFailure::Kind::not_supported) {
+    WARN("OSMesa llvmpipe not available: " << r.failure->message);
+    return std::nullopt;
+  }
+  INFO((r.failure ? r.failure->message : std::string()));
+  REQUIRE_FALSE(r.failure.has_value());
+  REQUIRE(r.readback.has_value());
+  return r.readback;
 }
 
 // A quarter turn about z, written out so that every product in its application is exact:
@@ -87,15 +99,9 @@ void check_exact(const BuiltinReadback& readback, std::size_t draw, const std::s
 
 TEST_CASE("the probe reads back the floats the replay gave the GL", "[builtins][readback][mesa]") {
   const Scene scene = probe_scene();
-  const ReadbackOrFailure r = read_builtin_state(scene);
-  if (r.failure && r.failure->kind == RenderFailure::Kind::not_supported) {
-    WARN("OSMesa llvmpipe not available: " << r.failure->message);
-    return;
-  }
-  INFO((r.failure ? r.failure->message : std::string()));
-  REQUIRE_FALSE(r.failure.has_value());
-  REQUIRE(r.readback.has_value());
-  const BuiltinReadback& readback = *r.readback;
+  const std::optional<BuiltinReadback> read = read_or_warn(scene);
+  if (!read) return;
+  const BuiltinReadback& readback = *read;
   INFO("renderer " << readback.renderer << ", " << readback.version);
   CHECK(readback.renderer.find("llvmpipe") != std::string::npos);
   REQUIRE(readback.draws.size() == 2u);
@@ -171,15 +177,9 @@ TEST_CASE("under colour material the probe reads the colour, or Mesa's recorded 
   // values; draws 0 and 2 change the colour, so the material tracks it (spec 2.14.3).
   const Scene scene =
       color_material_scene({{1, 0.6, 0.2, 1}, {1, 0.6, 0.2, 1}, {0.5, 0.6, 0.2, 1}});
-  const ReadbackOrFailure r = read_builtin_state(scene);
-  if (r.failure && r.failure->kind == RenderFailure::Kind::not_supported) {
-    WARN("OSMesa llvmpipe not available: " << r.failure->message);
-    return;
-  }
-  INFO((r.failure ? r.failure->message : std::string()));
-  REQUIRE_FALSE(r.failure.has_value());
-  REQUIRE(r.readback.has_value());
-  const BuiltinReadback& readback = *r.readback;
+  const std::optional<BuiltinReadback> read = read_or_warn(scene);
+  if (!read) return;
+  const BuiltinReadback& readback = *read;
   REQUIRE(readback.draws.size() == 3u);
   // GL_AMBIENT_AND_DIFFUSE of both faces track the colour.
   for (const std::string face : {"gl_FrontMaterial.", "gl_BackMaterial."}) {
@@ -205,16 +205,10 @@ TEST_CASE("under colour material the probe reads the colour, or Mesa's recorded 
 }
 
 TEST_CASE("a scene without draws reads back no rows", "[builtins][readback][mesa]") {
-  const ReadbackOrFailure r = read_builtin_state(Scene{});
-  if (r.failure && r.failure->kind == RenderFailure::Kind::not_supported) {
-    WARN("OSMesa llvmpipe not available: " << r.failure->message);
-    return;
-  }
-  INFO((r.failure ? r.failure->message : std::string()));
-  REQUIRE_FALSE(r.failure.has_value());
-  REQUIRE(r.readback.has_value());
-  CHECK(r.readback->draws.empty());
-  CHECK_FALSE(r.readback->renderer.empty());
+  const std::optional<BuiltinReadback> read = read_or_warn(Scene{});
+  if (!read) return;
+  CHECK(read->draws.empty());
+  CHECK_FALSE(read->renderer.empty());
 }
 
 }  // namespace
