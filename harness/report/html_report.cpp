@@ -89,6 +89,8 @@ std::string row(const RunReport& report, const ComparisonRecord& r) {
                     "</a><span class=\"pair\">" + esc(r.pair()) + "</span></h2>";
   if (!r.case_info.description.empty()) out += "<div>" + esc(r.case_info.description) + "</div>";
   out += chips(r.case_info) + "<div class=\"stats\">" + esc(details(r)) + "</div>";
+  // The built-in state probe compares values, not images: its lines above are the whole record.
+  if (r.builtin_state) return out + "</section>\n";
   out +=
       "<div class=\"images\">" +
       figure(r.expected.image, "expected", "expected: " + r.expected.variant, r.expected.failure) +
