@@ -10,6 +10,7 @@
 #include "harness/isolation/worker.h"
 
 namespace glc {
+
 namespace {
 
 struct Command {
@@ -25,6 +26,10 @@ constexpr Command kCommands[] = {
      "[--filter RE]\n      render and compare every case; exit 0 pass, 1 fail, 2 bad input, 4 "
      "report not written",
      &kRunHelp},
+    {"merge", cmd_merge,
+     "merge DIR... --out DIR [--junit FILE] [--allow-incomplete]\n      join the reports of "
+     "`run --shard I/N`; exit 0 pass, 1 fail, 2 bad input, 4 report not written",
+     &kMergeHelp},
     {"render", cmd_render,
      "render CASE --backend B -o OUT.png [--timeout S] [--egl-device N]\n      one case, one "
      "backend; exit 0 ok, 1 render failed, 2 bad input, 3 backend not supported here",

@@ -13,6 +13,7 @@ int cli_main(int argc, char** argv);
 
 // One per subcommand, each in cmd_<name>.cpp. Exit codes as docs/architecture.md's table says.
 int cmd_run(const Args& args);
+int cmd_merge(const Args& args);
 int cmd_render(const Args& args);
 int cmd_diff(const Args& args);
 int cmd_goldens(const Args& args);

@@ -33,6 +33,32 @@ exit: 0 every comparison passed or failed as a recorded known deviation; 1 any f
       and the run stops
 )";
 
+const char* const kMergeHelp =
+    R"(usage: glconform merge DIR... --out DIR [--junit FILE] [--allow-incomplete]
+
+Joins the reports of the shards of one run (`glconform run --shard I/N --out DIR`, one folder
+each, as CI matrix jobs or job array tasks leave them) into the report one run would have
+written: the statuses, counts and per-pair table of a single run, its cases in the same order.
+Reads every DIR/results.json and checks the set first: each shard 1..N present exactly once,
+all from the same N, each complete, no case in two shards, every image present. Then links (or
+copies) each shard's images into DIR/images/ and writes DIR/results.json, DIR/report.html and
+the JUnit file with the writers `run` uses. See docs/sharding.md.
+
+options:
+  --out DIR            the merged report's folder (required; not one of the shards)
+  --junit FILE         also write a JUnit XML file (default: none)
+  --allow-incomplete   admit shards whose run was interrupted; the merged report is marked
+                       incomplete (default: refused)
+  -h, --help           this text
+
+exit: 0 every comparison passed or failed as a recorded known deviation; 1 any failure, crash,
+      timeout or unexpected pass in the merged report, or a merged report that is incomplete;
+      2 bad input (options, a folder without results.json, a shard missing, given twice, from
+      another split or incomplete, a case in two shards, an image missing), nothing written;
+      4 a file of the merged report (an image, results.json, report.html, the JUnit file)
+      could not be written
+)";
+
 const char* const kRenderHelp = R"(usage: glconform render CASE --backend B -o OUT.png [options]
 
 Renders one case on one backend and writes the image as a PNG (top row first). Mesa backends

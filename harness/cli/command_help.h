@@ -4,6 +4,7 @@
 namespace glc {
 
 extern const char* const kRunHelp;
+extern const char* const kMergeHelp;
 extern const char* const kRenderHelp;
 extern const char* const kDiffHelp;
 extern const char* const kGoldensHelp;

@@ -43,6 +43,7 @@ RunOptions parse_run_options(const Args& args) {
       throw std::invalid_argument("unknown option '" + a + "'");
   }
   if (!paths.empty()) o.selection.paths = paths;
+  o.runner.shard = {o.selection.shard_index, o.selection.shard_count};
   return o;
 }
 

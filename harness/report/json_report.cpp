@@ -126,6 +126,7 @@ Json record_json(const ComparisonRecord& r) {
   j.set("description", Json::string(c.description));
   j.set("tags", string_array(c.tags));
   j.set("features", string_array(c.features));
+  j.set("case_probes", Json::number(c.probes));
   j.set("status", Json::string(status_name(r.status)));
   j.set("message", Json::string(r.message));
   j.set("threshold", Json::number(r.tolerance.threshold));
@@ -148,6 +149,29 @@ Json record_json(const ComparisonRecord& r) {
   return j;
 }
 
+Json shard_json(const ShardInfo& shard) {
+  Json j = Json::object();
+  j.set("index", Json::number(shard.index));
+  j.set("count", Json::number(shard.count));
+  return j;
+}
+
+// The shards `glconform merge` joined into this report.
+Json merged_shards_json(const RunReport& report) {
+  Json list = Json::array();
+  for (const MergedShard& m : report.merged_shards) {
+    Json e = Json::object();
+    e.set("dir", Json::string(m.dir));
+    e.set("shard", shard_json(m.shard));
+    e.set("command", Json::string(m.command));
+    e.set("started_utc", Json::string(m.started_utc));
+    e.set("elapsed_seconds", Json::number(m.elapsed_seconds));
+    e.set("cases", Json::number(m.cases));
+    list.push(std::move(e));
+  }
+  return list;
+}
+
 Json counts_json(const RunReport& report) {
   std::map<Status, int> counts;
   for (const ComparisonRecord& r : report.records) ++counts[r.status];
@@ -168,6 +192,8 @@ std::string results_json(const RunReport& report) {
   j.set("elapsed_seconds", Json::number(report.elapsed_seconds));
   j.set("cases_total", Json::number(report.cases_total));
   j.set("cases_done", Json::number(report.cases_done));
+  if (report.shard) j.set("shard", shard_json(*report.shard));
+  if (!report.merged_shards.empty()) j.set("merged_shards", merged_shards_json(report));
   j.set("counts", counts_json(report));
   Json coverage = Json::array();
   for (const CoverageRow& row : coverage_rows(report)) {

@@ -1,6 +1,6 @@
 // DIR/results.json: every case x comparison with status, statistics, timings, renderer strings
 // and image paths (relative to DIR). PSNR is null when infinite (identical images), as JSON has
-// no infinity.
+// no infinity. results_reader.h reads it back.
 #pragma once
 
 #include <string>

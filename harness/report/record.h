@@ -97,6 +97,22 @@ struct UnwrittenFile {
   std::string error;
 };
 
+// Which slice of the suite a run covered (`glconform run --shard I/N`; a whole run is 1/1).
+struct ShardInfo {
+  int index = 1;  // 1-based
+  int count = 1;
+};
+
+// One shard's report a merged report was made from (`glconform merge`).
+struct MergedShard {
+  std::string dir{};  // the shard's report folder, as given to merge
+  ShardInfo shard{};
+  std::string command{};
+  std::string started_utc{};
+  double elapsed_seconds = 0;
+  int cases = 0;  // cases_done of the shard
+};
+
 struct RunReport {
   std::string out_dir;      // where report.html and results.json live
   std::string command;      // the command line, for reproduction
@@ -107,7 +123,9 @@ struct RunReport {
   int cases_done = 0;
   double elapsed_seconds = 0;
   std::vector<ComparisonRecord> records;
-  std::vector<UnwrittenFile> unwritten;  // each file at most once
+  std::vector<UnwrittenFile> unwritten;      // each file at most once
+  std::optional<ShardInfo> shard{};          // set by `glconform run`, unset in a merged report
+  std::vector<MergedShard> merged_shards{};  // set by `glconform merge`, in shard order
 
   // A fail, timeout, crash or unexpected pass, or a file of the report not written.
   bool any_run_failure() const;

@@ -30,6 +30,7 @@ class Collector {
         progress_(static_cast<int>(plan.size()), options.progress, options.terminal) {
     report_.out_dir = options.out_dir;
     report_.command = options.command;
+    report_.shard = options.shard;
     report_.started_utc = utc_now();
     report_.cases_total = static_cast<int>(plan.size());
     publish();  // an empty, incomplete report exists from the start

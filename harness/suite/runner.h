@@ -21,6 +21,7 @@ struct RunnerOptions {
   std::string junit;    // empty: no JUnit file
   int jobs = 1;         // cases in flight at once
   std::string command;  // recorded in the reports
+  ShardInfo shard{};    // recorded in results.json, so `glconform merge` can check the shards
   std::FILE* progress = stderr;
   bool terminal = false;  // rewrite the progress line in place
 };
