@@ -22,6 +22,7 @@
 
 #include <array>
 
+#include "reference_impl/deliberate_mistakes.h"
 #include "reference_impl/geometry.h"
 #include "reference_impl/shading_interface.h"
 #include "reference_impl/vertex_stage.h"
@@ -73,6 +74,7 @@ struct LightingSetup {
   bool color_material = false;
   ColorMaterial color_material_state;
   LightingFunction<Real> evaluate = nullptr;  // chosen from the features
+  DeliberateMistakes mistakes{};              // none by default: GL's equation
 };
 
 template <typename Real>

@@ -114,16 +114,22 @@ struct FaceSum {
 
 // One light's terms for one face (normal n), added to sum. kReflection selects (R (.) VP_e)^s_rm
 // with R = 2 n (n . VP_pli) - VP_pli in place of GL's (n (.) h_i)^s_rm.
+// `mistakes` departs from GL on request only (deliberate_mistakes.h); by default it changes
+// nothing.
 template <typename Real, bool kSeparateSpecular, bool kReflection>
 void add_light(FaceSum<Real>& sum, const MaterialTerms<Real>& m, const LightSource<Real>& L,
                const LightAtVertex<Real>& lv, const RVec3<Real>& n, const RVec3<Real>& VP_e,
-               bool& undefined) {
+               const DeliberateMistakes& mistakes, bool& undefined) {
   const Real n_dot_VP = clamped_dot(n, lv.VP_pli);
-  RVec3<Real> c = rgb(m.a_cm) * L.a_cli + n_dot_VP * rgb(m.d_cm) * L.d_cli;
+  // The deliberate no_clamp mistake: n . VP_pli unclamped in the diffuse term only.
+  const Real diffuse_factor = mistakes.no_clamp ? glm::dot(n, lv.VP_pli) : n_dot_VP;
+  RVec3<Real> c = rgb(m.a_cm) * L.a_cli + diffuse_factor * rgb(m.d_cm) * L.d_cli;
   RVec3<Real> specular(Real(0));
   const RVec3<Real> s_cm_s_cli = rgb(m.s_cm) * L.s_cli;
-  // f_i = 1 when n (.) VP_pli != 0, else 0 (spec 2.14.1).
-  if (n_dot_VP != Real(0) && s_cm_s_cli != RVec3<Real>(Real(0))) {
+  // f_i = 1 when n (.) VP_pli != 0, else 0 (spec 2.14.1); always 1 under the deliberate
+  // specular_without_diffuse_gate mistake.
+  const bool f_i = n_dot_VP != Real(0) || mistakes.specular_without_diffuse_gate;
+  if (f_i && s_cm_s_cli != RVec3<Real>(Real(0))) {
     bool degenerate = false;
     Real base;
     if constexpr (kReflection) {
@@ -189,10 +195,12 @@ LitColors<Real> lit(const LightingSetup<Real>& s, const RVec4<Real>& eye_positio
     const LightAtVertex<Real> lv = light_at_vertex(L, V);
     undefined = undefined || lv.undefined;
     if (lv.att_spot == Real(0)) continue;  // outside the cone or attenuated to nothing
-    add_light<Real, kSeparateSpecular, kReflection>(front_sum, front, L, lv, n, VP_e, undefined);
+    add_light<Real, kSeparateSpecular, kReflection>(front_sum, front, L, lv, n, VP_e, s.mistakes,
+                                                    undefined);
     // Spec 2.14.1: the back colour uses the back material and the normal -n.
     if constexpr (kTwoSide)
-      add_light<Real, kSeparateSpecular, kReflection>(back_sum, back, L, lv, -n, VP_e, undefined);
+      add_light<Real, kSeparateSpecular, kReflection>(back_sum, back, L, lv, -n, VP_e, s.mistakes,
+                                                      undefined);
   }
   // Spec 2.14.1: the alpha of the lit colour is the diffuse material's; c_sec's alpha is 1.
   LitColors<Real> out;

@@ -69,11 +69,13 @@ LightingSetup<Real> lighting_setup(const FixedFunctionState& state, const Featur
 }  // namespace
 
 template <typename Real>
-DrawSetup<Real> make_draw_setup(const Draw& draw) {
+DrawSetup<Real> make_draw_setup(const Draw& draw, const DeliberateMistakes& mistakes) {
   DrawSetup<Real> setup;
   setup.features = draw.features();
   setup.vertex = make_vertex_transform<Real>(draw.modelview, draw.projection, draw.state.enable);
+  setup.vertex.modelview_normal = mistakes.modelview_normal;
   setup.lighting = lighting_setup<Real>(draw.state, setup.features);
+  setup.lighting.mistakes = mistakes;
   return setup;
 }
 
@@ -89,7 +91,7 @@ LitColors<Real> light(const DrawSetup<Real>& setup, const RVec4<Real>& eye_posit
 }
 
 #define GLC_INSTANTIATE_SHADING_INTERFACE(Real)                                           \
-  template DrawSetup<Real> make_draw_setup<Real>(const Draw&);                            \
+  template DrawSetup<Real> make_draw_setup<Real>(const Draw&, const DeliberateMistakes&); \
   template EyeVertex<Real> transform_vertex<Real>(const DrawSetup<Real>&, const Vertex&); \
   template LitColors<Real> light<Real>(const DrawSetup<Real>&, const RVec4<Real>&,        \
                                        const RVec3<Real>&, const RVec4<Real>&);

@@ -89,7 +89,7 @@ class DrawRenderer {
       : draw_(draw),
         options_(options),
         fb_(fb),
-        setup_(make_draw_setup<Real>(draw)),
+        setup_(make_draw_setup<Real>(draw, options.mistakes)),
         viewport_{scene.width, scene.height, scene.depth_range_near, scene.depth_range_far},
         phong_(options.shading == Shading::phong && draw.state.enable.lighting),
         flat_(!phong_ && draw.state.shade_model == ShadeModel::flat) {}
@@ -216,7 +216,9 @@ class DrawRenderer {
                           bool& undefined) const {
     RVec3<Real> n(v[eye_normal], v[eye_normal + 1], v[eye_normal + 2]);
     const Real length = glm::length(n);
-    if (length > Real(0))
+    if (options_.mistakes.unnormalized_interpolated_normal)
+      undefined = undefined || !(length > Real(0));  // the deliberate mistake: n as interpolated
+    else if (length > Real(0))
       n /= length;
     else
       undefined = true;  // a zero normal has no direction; lit as the zero normal

@@ -6,6 +6,7 @@
 #include <glm/glm.hpp>
 
 #include "reference_impl/coverage_profile.h"
+#include "reference_impl/deliberate_mistakes.h"
 #include "scene/image.h"
 #include "scene/scene.h"
 
@@ -18,6 +19,7 @@ struct RenderOptions {
   Precision precision = Precision::double_precision;
   Shading shading = Shading::fixed_function;
   CoverageProfile coverage = CoverageProfile::llvmpipe();
+  DeliberateMistakes mistakes{};  // none: OpenGL 2.1. Only a grader's diagnosis sets them.
 };
 
 Image render(const Scene& scene, const RenderOptions& options = {});

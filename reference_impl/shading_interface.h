@@ -5,6 +5,7 @@
 
 #include <glm/glm.hpp>
 
+#include "reference_impl/deliberate_mistakes.h"
 #include "reference_impl/geometry.h"
 #include "scene/scene.h"
 
@@ -44,9 +45,9 @@ struct LitColors {
 template <typename Real>
 struct DrawSetup;  // defined in lighting.h
 
-// Build once per draw.
+// Build once per draw. `mistakes` (none by default) departs from GL on request only.
 template <typename Real>
-DrawSetup<Real> make_draw_setup(const Draw& draw);
+DrawSetup<Real> make_draw_setup(const Draw& draw, const DeliberateMistakes& mistakes = {});
 
 // Vertex stage (spec 2.11.3): transform one vertex.
 template <typename Real>

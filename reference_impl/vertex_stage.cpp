@@ -21,7 +21,9 @@ template <typename Real>
 RVec3<Real> eye_normal(const VertexTransform<Real>& vt, const RVec3<Real>& object_normal,
                        bool& undefined) {
   if (vt.eye_from_object.normal_matrix.singular) undefined = true;
-  RVec3<Real> n = vt.eye_from_object(Normal<Real>{object_normal}).n;
+  // The deliberate modelview_normal mistake applies M itself, as a student's shader may.
+  RVec3<Real> n = vt.modelview_normal ? RMat3<Real>(vt.eye_from_object.m) * object_normal
+                                      : vt.eye_from_object(Normal<Real>{object_normal}).n;
   if (vt.rescale_normal) n *= vt.rescale_factor;
   if (!vt.normalize) return n;
   const Real length = glm::length(n);

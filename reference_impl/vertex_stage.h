@@ -18,6 +18,8 @@ struct VertexTransform {
   // Spec 2.11.3: f = 1 / sqrt(m31^2 + m32^2 + m33^2), m3j the third row of M^-1, M the
   // modelview's upper-left 3x3. The third row of M^-1 is the third column of (M^-1)^T.
   Real rescale_factor = Real(1);
+  // The deliberate modelview_normal mistake (deliberate_mistakes.h): not GL.
+  bool modelview_normal = false;
 };
 
 template <typename Real>

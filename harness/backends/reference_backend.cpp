@@ -35,8 +35,9 @@ const ReferenceVariant* find_variant(const std::string& name) {
 
 class ReferenceBackend : public Backend {
  public:
-  ReferenceBackend(const ReferenceVariant& variant, CoverageProfile coverage)
-      : variant_(variant), options_{variant.precision, variant.shading, coverage} {}
+  ReferenceBackend(const ReferenceVariant& variant, CoverageProfile coverage,
+                   const DeliberateMistakes& mistakes)
+      : variant_(variant), options_{variant.precision, variant.shading, coverage, mistakes} {}
 
   std::string name() const override { return std::string(variant_.name); }
 
@@ -62,10 +63,11 @@ class ReferenceBackend : public Backend {
 
 }  // namespace
 
-std::unique_ptr<Backend> make_reference_backend(const std::string& name, CoverageProfile profile) {
+std::unique_ptr<Backend> make_reference_backend(const std::string& name, CoverageProfile profile,
+                                                const DeliberateMistakes& mistakes) {
   const ReferenceVariant* variant = find_variant(name);
   if (!variant) return nullptr;
-  return std::make_unique<ReferenceBackend>(*variant, profile);
+  return std::make_unique<ReferenceBackend>(*variant, profile, mistakes);
 }
 
 }  // namespace glc

@@ -8,11 +8,15 @@
 
 #include "harness/backends/backend.h"
 #include "reference_impl/coverage_profile.h"
+#include "reference_impl/deliberate_mistakes.h"
 
 namespace glc {
 
-// nullptr unless `name` is one of the four reference variants.
+// nullptr unless `name` is one of the four reference variants. `mistakes` (none by default, which
+// is OpenGL 2.1) makes the reference commit a student's error on purpose, for the grader's
+// diagnosis (harness/grade/diagnosis.h).
 std::unique_ptr<Backend> make_reference_backend(
-    const std::string& name, CoverageProfile profile = CoverageProfile::llvmpipe());
+    const std::string& name, CoverageProfile profile = CoverageProfile::llvmpipe(),
+    const DeliberateMistakes& mistakes = {});
 
 }  // namespace glc

@@ -1,1 +1,1 @@
-glc_folder_library(glc_grade LINK glc_isolation glc_report glc_compare glc_case glc_image glc_text)
+glc_folder_library(glc_grade LINK glc_isolation glc_backends glc_report glc_compare glc_case glc_image glc_text)
