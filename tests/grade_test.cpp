@@ -1,8 +1,10 @@
-// glconform grade end to end on examples/grading/: the sample class graded against the Phong
-// rubric (a correct student, one using the reflection vector, one that does not compile, one
-// with an endless loop), a missing shader, CSV quoting, students named like the class files,
-// symbolic link loops and shaders linked out of their folder, bad rubrics refused with
-// FILE:LINE:COL and nothing written, and a folder item's points split over its cases.
+// glconform grade end to end on examples/grading/ (the Gradescope format, visibility, the
+// cost of a hang and regrading are in grade_gradescope_test.cpp and grade_regrade_test.cpp):
+// the sample class graded against the Phong rubric (a correct student, one using the reflection
+// vector, one that does not compile, one with an endless loop), a missing shader, CSV quoting,
+// students named like the class files, symbolic link loops and shaders linked out of their folder,
+// bad rubrics refused with FILE:LINE:COL and nothing written, and a folder item's points split over
+// its cases.
 #include <map>
 #include <string>
 #include <vector>
@@ -90,12 +92,17 @@ std::map<std::string, std::map<std::string, std::string>> csv_by_student(const f
 
 TEST_CASE("grade: the sample class gets its marks, one report per student and a class CSV") {
   const fs::path out = fresh_dir("grade_class");
+  // The four students of the README's table (others added to the sample grade elsewhere).
+  const fs::path submissions = out.parent_path() / "grade_class_submissions";
+  fs::remove_all(submissions);
+  fs::create_directories(submissions);
+  for (const char* s : {"alice_correct", "bob_reflection", "carol_syntax", "dave_endless"})
+    fs::copy(kSource + "/examples/grading/submissions/" + s, submissions / s);
   // The endless student's renders each hold a core until killed: one llvmpipe thread apiece
   // (pixels do not depend on the thread count) and a limit well above a normal render's 0.3 s
   // keep the other students' renders clear of it on a busy machine.
-  const CommandResult r = run_glconform(
-      grade_args(kSource + "/examples/grading/submissions", kRubric, out, "-j 4 --timeout 5"),
-      "LP_NUM_THREADS=1");
+  const CommandResult r =
+      run_glconform(grade_args(submissions, kRubric, out, "-j 4 --timeout 5"), "LP_NUM_THREADS=1");
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.output, Catch::Contains("4 students, mean 3.5 of 10 points (35.0%); compile "
@@ -145,14 +152,21 @@ TEST_CASE("grade: the sample class gets its marks, one report per student and a 
     CHECK_THAT(read_text(out / "index.html"),
                Catch::Contains("href=\"students/" + student + "/report.html\""));
   }
-  CHECK(fs::exists(out / "students/bob_reflection/images/basics/specular_32/heat.png"));
-  CHECK(fs::exists(out / "students/alice_correct/images/basics/specular_32/expected.png"));
-  CHECK_THAT(read_text(out / "students/carol_syntax/report.html"),
-             Catch::Contains("compile failed"));
-  // The score heads the student's page (not only the command line shown under it).
-  CHECK_THAT(read_text(out / "students/alice_correct/report.html"),
+  // The staff's view of each student is the suite's report, with every item's images.
+  CHECK(fs::exists(out / "staff/bob_reflection/images/basics/specular_32/heat.png"));
+  CHECK(fs::exists(out / "staff/alice_correct/images/basics/specular_32/expected.png"));
+  CHECK_THAT(read_text(out / "staff/alice_correct/report.html"),
              Catch::Contains("<h2>Assignment 3: per-fragment Phong shading, student "
                              "alice_correct: 10 of 10 points"));
+  // The student's own folder: Reference | Yours | Difference per item, the log once.
+  CHECK(fs::exists(out / "students/bob_reflection/images/item3/difference.png"));
+  CHECK(fs::exists(out / "students/alice_correct/images/item3/reference.png"));
+  CHECK_THAT(read_text(out / "students/carol_syntax/report.html"),
+             Catch::Contains("compile failed"));
+  // The score heads the student's page.
+  CHECK_THAT(read_text(out / "students/alice_correct/report.html"),
+             Catch::Contains("<strong>Assignment 3: per-fragment Phong shading: 10 of 10 points "
+                             "(100.0%)</strong>"));
   CHECK_THAT(read_text(out / "students/bob_reflection/report.html"),
              Catch::Contains("0 of 3 points"));
 }
@@ -323,6 +337,10 @@ TEST_CASE("grade: a bad rubric exits 2 with FILE:LINE:COL and writes nothing") {
       {"title: T\nshaders: {vertex: ../a.vert, fragment: a.frag}\nitems:\n"
        "  - {case: basics/ambient_diffuse, expected: reference, points: 1}\n",
        ":2:19: a shader file must stay inside the submission folder"},
+      {"title: T\nshaders: {vertex: a.vert, fragment: a.frag}\ncases_root: nowhere\nitems:\n"
+       "  - {case: basics/ambient_diffuse, expected: reference, points: 1}\n",
+       ":3:13: cases_root 'nowhere' is not a folder, expected a folder of cases relative to the "
+       "rubric's folder"},
   };
   for (const Bad& b : bad) {
     write_text(dir / "rubric.yaml", b.rubric[0] == ' ' ? head + b.rubric : b.rubric);

@@ -5,6 +5,8 @@ title: "Assignment 3: per-fragment Phong shading"
 shaders: {vertex: phong.vert, fragment: phong.frag}
 timeout: 10          # seconds per render of a student's shaders; an endless loop is a timeout
 expected: reference-phong
+cases_root: ../../cases   # the repository's cases, found from wherever glconform runs
+visibility: visible       # Gradescope's setting of every item that names none
 items:
   - case: basics/ambient_diffuse     # diffuse only, a directional light
     points: 2

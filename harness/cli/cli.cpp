@@ -41,8 +41,9 @@ constexpr Command kCommands[] = {
     {"goldens", cmd_goldens, "goldens --check | --update\n      reference images vs goldens/",
      &kGoldensHelp},
     {"grade", cmd_grade,
-     "grade SUBMISSIONS --rubric R --out DIR [-j N] [--timeout S]\n      one report per "
-     "student, DIR/class.csv and DIR/index.html (examples/grading/README.md)",
+     "grade SUBMISSIONS --rubric R --out DIR [-j N] [--timeout S] | --submission DIR --rubric R "
+     "--results FILE\n      one report per student (Gradescope's results.json), DIR/class.csv "
+     "and DIR/index.html (examples/grading/README.md)",
      &kGradeHelp},
     {"bench", cmd_bench,
      "bench [CASES...] [--backends A,B] [--repeat N] [--size WxH] [--out DIR]\n      speed vs "

@@ -114,23 +114,30 @@ exit: 0 every golden matches (--check) or was written (--update); 1 a golden is 
 
 const char* const kGradeHelp =
     R"(usage: glconform grade SUBMISSIONS --rubric RUBRIC.yaml --out DIR [options]
+       glconform grade --submission DIR --rubric RUBRIC.yaml --results FILE [options]
 
 Grades a class: SUBMISSIONS holds one folder per student with the shaders the rubric names;
 each item of the rubric renders a case with the student's shaders and compares it with the
-reference. Writes one report per student, DIR/class.csv and DIR/index.html. Everything is
+reference. Writes each student's folder DIR/students/ID/ (report.html, Gradescope's
+results.json, images), the staff's view DIR/staff/ID/, DIR/class.csv and DIR/index.html;
+regrading some students into DIR keeps the others' rows. With --submission, grades one folder
+in Gradescope's layout (the shaders in DIR itself) and writes only FILE, in Gradescope's
+format. A student's remaining items are not rendered after one times out. Everything is
 checked before anything is graded. See examples/grading/README.md.
 
 options:
   --rubric FILE      the rubric (required)
-  --out DIR          where the reports go (required)
+  --out DIR          where the class's reports go (required for a class)
+  --submission DIR   grade this one submission folder (Gradescope: /autograder/submission)
+  --results FILE     its Gradescope results.json (with --submission)
   -j N, --jobs N     students graded at once (default: 1)
   --timeout S        seconds before one render is killed, in (0, 3600] (default: the rubric's)
-  --cases-root DIR   folder the rubric's case paths are relative to (default: cases)
+  --cases-root DIR   folder the rubric's case paths are relative to, after the rubric's own
+                     folder and its cases_root (default: cases)
   -h, --help         this text
 
-exit: 0 the class was graded, whatever the students scored; 1 the expected images or the
-      class files could not be made; 2 bad input (options, rubric, submissions), nothing
-      written
+exit: 0 graded, whatever the students scored; 1 the expected images or the class files (or
+      FILE) could not be made; 2 bad input (options, rubric, submissions), nothing written
 )";
 
 const char* const kBenchHelp = R"(usage: glconform bench [CASES...] [options]

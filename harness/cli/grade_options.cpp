@@ -33,16 +33,28 @@ GradeOptions parse_grade_options(const Args& args) {
       o.timeout_seconds = parse_timeout(a, v);
     else if (a == "--cases-root")
       o.cases_root = v;
+    else if (a == "--submission")
+      o.submission = v;
+    else if (a == "--results")
+      o.results = v;
     else
       throw std::invalid_argument("unknown option '" + a + "'");
+  }
+  if (o.rubric.empty()) throw std::invalid_argument("--rubric is required");
+  o.command = command_line(args);
+  if (!o.submission.empty() || !o.results.empty()) {  // Gradescope's layout: one submission
+    if (!positional.empty() || !o.out_dir.empty())
+      throw std::invalid_argument(
+          "--submission grades one folder into --results; SUBMISSIONS and --out are for a class");
+    if (o.submission.empty()) throw std::invalid_argument("--results needs --submission DIR");
+    if (o.results.empty()) throw std::invalid_argument("--submission needs --results FILE");
+    return o;
   }
   if (positional.size() != 1)
     throw std::invalid_argument("expected one SUBMISSIONS folder, got " +
                                 std::to_string(positional.size()));
-  if (o.rubric.empty()) throw std::invalid_argument("--rubric is required");
   if (o.out_dir.empty()) throw std::invalid_argument("--out is required");
   o.submissions = positional.front();
-  o.command = command_line(args);
   return o;
 }
 

@@ -8,6 +8,8 @@ namespace glc {
 
 inline constexpr const char* kGradeUsage =
     "usage: glconform grade SUBMISSIONS --rubric RUBRIC.yaml --out DIR [-j N] [--timeout S] "
+    "[--cases-root DIR]\n"
+    "       glconform grade --submission DIR --rubric RUBRIC.yaml --results FILE [--timeout S] "
     "[--cases-root DIR]";
 
 // Throws std::invalid_argument naming the option and what was expected.

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "harness/grade/grade_layout.h"
+#include "harness/grade/grade_student_view.h"
 #include "harness/grade/grade_text.h"
 #include "harness/grade/submission_files.h"
 #include "harness/isolation/render_case.h"
@@ -34,10 +35,11 @@ bool same_folder(const fs::path& a, const fs::path& b) {
   return fs::exists(b, ec) && fs::equivalent(a, b, ec);
 }
 
-void write_student_report(const StudentGrade& g, const Rubric& rubric, const GradeOptions& options,
-                          const std::string& started, double seconds) {
+// The staff's view of the student: the suite's report of every item, hidden ones included.
+void write_staff_report(const StudentGrade& g, const Rubric& rubric, const GradeOptions& options,
+                        const std::string& started, double seconds) {
   RunReport report;
-  report.out_dir = student_folder(options.out_dir, g.student).string();
+  report.out_dir = staff_folder(options.out_dir, g.student).string();
   report.headline = rubric.title + ", student " + g.student + ": " + points_text(g.points) +
                     " of " + points_text(g.max_points) + " points (" + percent_text(g.percent()) +
                     "%), " + grade_status_name(g.status);
@@ -50,12 +52,21 @@ void write_student_report(const StudentGrade& g, const Rubric& rubric, const Gra
   write_reports(report, "");
 }
 
+// A regraded student's folders hold this grade's files only: an image of an item since removed
+// or made hidden must not stay in the folder a student is given.
+void clear_student_folders(const std::string& out_dir, const std::string& student) {
+  if (!is_student_id(student)) return;
+  std::error_code ec;
+  fs::remove_all(student_folder(out_dir, student), ec);
+  fs::remove_all(staff_folder(out_dir, student), ec);
+}
+
 // A file the grader cannot write is the grader's failure, shown on that student's row.
 StudentGrade grade_or_error(const Rubric& rubric, const std::vector<RenderResult>& expected,
                             const Submission& submission, const std::string& out_dir,
                             const IsolationOptions& isolation) {
   try {
-    return grade_student(rubric, expected, submission, student_folder(out_dir, submission.student),
+    return grade_student(rubric, expected, submission, staff_folder(out_dir, submission.student),
                          isolation);
   } catch (const std::exception& e) {
     StudentGrade g;
@@ -129,11 +140,13 @@ std::vector<StudentGrade> grade_class(const Rubric& rubric,
     for (std::size_t i = next++; i < submissions.size(); i = next++) {
       const std::string started = utc_now();
       const auto start = std::chrono::steady_clock::now();
+      clear_student_folders(options.out_dir, submissions[i].student);
       StudentGrade g = grade_or_error(rubric, expected, submissions[i], options.out_dir, isolation);
+      g.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       try {
-        write_student_report(
-            g, rubric, options, started,
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        write_staff_report(g, rubric, options, started, g.seconds);
+        write_student_folder(rubric, g, staff_folder(options.out_dir, g.student),
+                             student_folder(options.out_dir, g.student));
       } catch (const std::exception& e) {
         g.status = GradeStatus::error;
         g.note = std::string("report not written: ") + e.what();

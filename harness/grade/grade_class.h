@@ -14,13 +14,16 @@
 namespace glc {
 
 struct GradeOptions {
-  std::string submissions;
-  std::string rubric;
-  std::string out_dir;
+  std::string submissions{};
+  std::string rubric{};
+  std::string out_dir{};
+  // Gradescope's layout: one submission folder (--submission) and the results file (--results).
+  std::string submission{};
+  std::string results{};
   std::string cases_root = "cases";
   int jobs = 1;
-  std::optional<double> timeout_seconds;  // overrides the rubric's
-  std::string command;                    // recorded in every report
+  std::optional<double> timeout_seconds{};  // overrides the rubric's
+  std::string command{};                    // recorded in every staff report
 };
 
 // One per sub-folder of `dir` (its name is the student id), sorted by id; hidden folders and
@@ -34,9 +37,10 @@ std::vector<Submission> find_submissions(const std::string& dir, const std::stri
 // std::runtime_error naming the item when one cannot be rendered: no student could pass it.
 std::vector<RenderResult> render_expected(const Rubric& rubric);
 
-// Grades every submission and writes OUT/students/<student>/report.html and results.json
-// (grade_layout.h); one progress line per student on `progress`. Results are in submission
-// order.
+// Grades every submission and writes, after emptying them, its folders OUT/students/<student>/
+// (the student's report.html, Gradescope results.json and images) and OUT/staff/<student>/ (the
+// suite's report.html and results.json) (grade_layout.h); one progress line per student on
+// `progress`. Results are in submission order.
 std::vector<StudentGrade> grade_class(const Rubric& rubric,
                                       const std::vector<RenderResult>& expected,
                                       const std::vector<Submission>& submissions,

@@ -19,6 +19,32 @@ std::string csv_field(const std::string& raw) {
   return out + "\"";
 }
 
+std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
+  std::vector<std::vector<std::string>> rows(1, std::vector<std::string>(1));
+  bool quoted = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"')
+        rows.back().back() += text[++i];
+      else if (c == '"')
+        quoted = false;
+      else
+        rows.back().back() += c;
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      rows.back().emplace_back();
+    } else if (c == '\n') {
+      rows.emplace_back(1);
+    } else if (c != '\r') {
+      rows.back().back() += c;
+    }
+  }
+  if (rows.back().size() == 1 && rows.back()[0].empty()) rows.pop_back();
+  return rows;
+}
+
 namespace {
 
 std::string row(const std::vector<std::string>& fields) {
@@ -29,14 +55,18 @@ std::string row(const std::vector<std::string>& fields) {
 
 }  // namespace
 
-std::string class_csv(const Rubric& rubric, const std::vector<StudentGrade>& grades) {
+std::vector<std::string> class_csv_header(const Rubric& rubric) {
   std::vector<std::string> header = {"student", "points", "max_points", "percent", "status"};
   for (const RubricItem& item : rubric.items) {
     header.push_back(item.loaded.name);
     header.push_back(item.loaded.name + " max LSB");
   }
   header.push_back("note");
-  std::string text = row(header);
+  return header;
+}
+
+std::string class_csv(const Rubric& rubric, const std::vector<StudentGrade>& grades) {
+  std::string text = row(class_csv_header(rubric));
   for (const StudentGrade& g : grades) {
     std::vector<std::string> fields = {g.student, points_text(g.points), points_text(g.max_points),
                                        percent_text(g.percent()), grade_status_name(g.status)};

@@ -14,6 +14,13 @@ namespace glc {
 
 std::string class_csv(const Rubric& rubric, const std::vector<StudentGrade>& grades);
 
+// The column names class_csv writes for the rubric.
+std::vector<std::string> class_csv_header(const Rubric& rubric);
+
+// The records of an RFC 4180 text: fields split on commas outside quotes, "" inside quotes a
+// quote, lines ending in CRLF or LF.
+std::vector<std::vector<std::string>> parse_csv(const std::string& text);
+
 // A field quoted when it holds a comma, a quote or a line break, quotes doubled (RFC 4180),
 // and a leading = + - @ tab or CR made text with a ' so no spreadsheet runs it as a formula.
 std::string csv_field(const std::string& text);

@@ -5,7 +5,10 @@
 #include <stdexcept>
 
 #include "harness/compare/heatmap.h"
+#include "harness/grade/diagnosis.h"
+#include "harness/grade/grade_credit.h"
 #include "harness/grade/grade_text.h"
+#include "harness/grade/reference_render.h"
 #include "harness/grade/submission_files.h"
 #include "harness/image/png_io.h"
 #include "harness/isolation/child_process.h"
@@ -23,15 +26,17 @@ using Kind = RenderFailure::Kind;
 // student's folder. Nothing here reads a shader, so a refused one is never read.
 std::string unusable_shaders(const Rubric& rubric, const Submission& s) {
   if (!s.unreadable.empty()) return s.unreadable;
-  std::string missing, refused;
+  std::string missing, refused, slips;
   for (const std::string& name : {rubric.vertex_shader, rubric.fragment_shader}) {
     const SubmissionFile file = check_submission_file(s.folder, name);
-    if (file.problem == SubmissionFile::Problem::missing)
+    if (file.problem == SubmissionFile::Problem::missing) {
       missing += (missing.empty() ? "" : " and ") + name;
-    else if (file.problem == SubmissionFile::Problem::refused)
+      const std::string slip = near_miss(s.folder, name);
+      if (!slip.empty()) slips += "; found " + slip + "; the rubric asks for " + name;
+    } else if (file.problem == SubmissionFile::Problem::refused)
       refused += (refused.empty() ? "" : "; ") + file.message;
   }
-  const std::string why = missing.empty() ? "" : "missing " + missing;
+  const std::string why = missing.empty() ? "" : "missing " + missing + slips;
   return why + (why.empty() || refused.empty() ? "" : "; ") + refused;
 }
 
@@ -76,6 +81,20 @@ std::string first_error_line(const std::string& message) {
   return first;
 }
 
+// What a student reads about an item the shaders drew nothing for.
+std::string failure_detail(const RenderFailure& failure) {
+  switch (failure.kind) {
+    case Kind::compile_error:
+      return "not rendered: the shaders do not compile (the compiler's log is at the top)";
+    case Kind::timeout:
+      return "timeout: " + first_error_line(failure.message);
+    case Kind::crash:
+      return "crash: the render's process died";
+    default:
+      return "not rendered: the grader could not render this item";
+  }
+}
+
 // Everything an item's record holds before the student's render: the case, the expected side.
 class ItemJudge {
  public:
@@ -93,23 +112,25 @@ class ItemJudge {
     rec_.expected.image = save(*expected.image, "expected.png");
   }
 
-  void not_rendered(const RenderFailure& why) {
+  void not_rendered(const RenderFailure& why, const std::string& detail) {
     rec_.actual.failure = why.message;
     rec_.status = record_status(why.kind);
     rec_.message = why.message;
+    grade_.detail = detail;
   }
 
   void judge(const RenderResult& actual) {
     rec_.actual.renderer = actual.renderer;
     rec_.actual.version = actual.version;
     rec_.actual.seconds = actual.seconds;
-    if (actual.failure) return not_rendered(*actual.failure);
+    if (actual.failure) return not_rendered(*actual.failure, failure_detail(*actual.failure));
     rec_.actual.image = save(*actual.image, "actual.png");
     const CompareResult result = compare(*expected_.image, *actual.image, item_.tolerance);
     if (result.verdict == Verdict::size_mismatch) {
       rec_.status = Status::fail;
       rec_.message = "size mismatch: the shaders drew " + std::to_string(actual.image->width) +
                      "x" + std::to_string(actual.image->height);
+      grade_.detail = rec_.message;
       return;
     }
     rec_.compared = true;
@@ -117,7 +138,16 @@ class ItemJudge {
     rec_.status = result.verdict == Verdict::fail ? Status::fail : Status::pass;
     rec_.message = stats_text(result.stats, item_.tolerance);
     grade_.passed = rec_.status == Status::pass;
-    grade_.max_difference = result.stats.max_difference;
+    CompareStats credited = result.stats;
+    if (!grade_.passed) judge_accepted(*actual.image, credited);
+    grade_.detail = rec_.message;
+    grade_.max_difference = credited.max_difference;
+    grade_.share = credit_share(item_.credit, grade_.passed, credited);
+    if (!grade_.passed) {
+      const Diagnosis d = diagnose(item_.loaded, item_.expected, *actual.image, item_.tolerance);
+      grade_.diagnosis = d.mistakes;
+      grade_.feedback = d.feedback;
+    }
     write_png((report_dir_ / images_ / "heat.png").string(), heatmap(*expected_.image, result));
     write_mask_png((report_dir_ / images_ / "mask.png").string(), result.width, result.height,
                    result.error_mask);
@@ -127,13 +157,44 @@ class ItemJudge {
 
   // The points lead the record's line, so the report shows them on every row.
   std::pair<ItemGrade, ComparisonRecord> finish() {
-    grade_.points = grade_.passed ? item_.points : 0;
+    grade_.points = item_.points * grade_.share;
+    grade_.status = rec_.status;
     rec_.message = points_text(grade_.points) + " of " + points_text(item_.points) + " points; " +
                    rec_.message;
+    std::string mistakes;
+    for (const std::string& m : grade_.diagnosis) mistakes += (mistakes.empty() ? "" : ", ") + m;
+    if (!mistakes.empty()) rec_.message += "; diagnosis: " + mistakes + ": " + grade_.feedback;
     return {grade_, rec_};
   }
 
  private:
+  // The rubric's accepted readings (grade_credit.h), each compared under the item's own
+  // tolerance: the first that matches passes the item, and the closest one (fewest failing
+  // pixels) is what partial credit is computed from.
+  void judge_accepted(const Image& actual, CompareStats& credited) {
+    for (const std::string& name : item_.accept) {
+      const AcceptedVariant* v = find_accepted_variant(name);
+      if (!v) continue;
+      Scene scene = item_.loaded.scene;
+      v->change_scene(scene);
+      const std::optional<Image> image = render_reference_in_process(scene, item_.expected);
+      if (!image) continue;
+      const CompareResult r = compare(*image, actual, item_.tolerance);
+      if (r.verdict == Verdict::size_mismatch) continue;
+      if (r.verdict != Verdict::fail) {
+        grade_.passed = true;
+        grade_.accepted = name;
+        rec_.status = Status::pass;
+        rec_.message = "matches the reference with " + std::string(v->meaning) +
+                       ", which the rubric accepts (" + name +
+                       "): " + stats_text(r.stats, item_.tolerance);
+        credited = r.stats;
+        return;
+      }
+      if (r.stats.failing < credited.failing) credited = r.stats;
+    }
+  }
+
   std::string save(const Image& image, const char* file) const {
     write_png((report_dir_ / images_ / file).string(), image);
     return (images_ / file).generic_string();
@@ -179,10 +240,29 @@ class ShaderPaths {
   std::optional<TempDir> copy_;  // the private folder, when the shaders were copied
 };
 
-void set_status(StudentGrade& g, GradeStatus status, const std::string& note) {
+void set_status(StudentGrade& g, GradeStatus status, const std::string& note, int item = -1,
+                const std::string& detail = "") {
   if (status >= g.status) return;
   g.status = status;
   g.note = note;
+  g.note_item = item;
+  g.note_detail = detail.empty() ? note : detail;
+}
+
+// The compiler's log with each "PATH: compile failed" heading reduced to the file's name, so no
+// folder of the grader's machine reaches a student.
+std::string without_folders(const std::string& log) {
+  const std::string heading = ": compile failed";
+  std::string out;
+  for (std::size_t start = 0; start < log.size();) {
+    const std::size_t end = std::min(log.find('\n', start), log.size());
+    std::string line = log.substr(start, end - start);
+    if (line.ends_with(heading))
+      line = fs::path(line.substr(0, line.size() - heading.size())).filename().string() + heading;
+    out += line + (end < log.size() ? "\n" : "");
+    start = end + 1;
+  }
+  return out;
 }
 
 }  // namespace
@@ -213,26 +293,42 @@ StudentGrade grade_student(const Rubric& rubric, const std::vector<RenderResult>
   g.max_points = rubric.max_points();
   const std::string label = user_shader_name({rubric.vertex_shader, rubric.fragment_shader});
   const std::string unusable = unusable_shaders(rubric, submission);
-  if (!unusable.empty()) set_status(g, GradeStatus::missing, unusable);
+  // A student's files name no folder of the grader's machine.
+  const std::string unusable_for_student =
+      submission.unreadable.empty() ? unusable : "the submission folder cannot be read";
+  if (!unusable.empty()) set_status(g, GradeStatus::missing, unusable, -1, unusable_for_student);
   // A program that does not compile fails the same way on every case: compiled once.
   std::optional<RenderFailure> compile_failure;
+  // A shader that ran past the limit once is likely to again: the rest is not rendered.
+  bool timed_out = false;
   std::optional<ShaderPaths> shaders;
   if (unusable.empty()) shaders.emplace(rubric, submission);
   for (std::size_t i = 0; i < rubric.items.size(); ++i) {
     ItemJudge judge(rubric.items[i], expected[i], report_dir, label);
     if (!unusable.empty()) {
-      judge.not_rendered({Kind::other, "not rendered: " + unusable});
+      judge.not_rendered({Kind::other, "not rendered: " + unusable},
+                         "not rendered: " + unusable_for_student);
     } else if (compile_failure) {
-      judge.not_rendered(*compile_failure);
+      judge.not_rendered(*compile_failure, failure_detail(*compile_failure));
+    } else if (timed_out) {
+      const std::string why = "not run: an earlier item timed out";
+      judge.not_rendered({Kind::timeout, why}, why);
     } else {
       const RenderResult actual =
           render_isolated(rubric.items[i].loaded.path, shaders->backend(), isolation);
       if (actual.failure) {
         const Kind kind = actual.failure->kind;
         const std::string line = first_error_line(actual.failure->message);
-        set_status(g, status_of(kind),
-                   kind == Kind::compile_error ? line : rubric.items[i].loaded.name + ": " + line);
-        if (kind == Kind::compile_error) compile_failure = actual.failure;
+        if (kind == Kind::compile_error)
+          set_status(g, status_of(kind), line);
+        else
+          set_status(g, status_of(kind), rubric.items[i].loaded.name + ": " + line,
+                     static_cast<int>(i), line);
+        if (kind == Kind::compile_error) {
+          compile_failure = actual.failure;
+          g.compile_log = without_folders(actual.failure->message);
+        }
+        if (kind == Kind::timeout) timed_out = true;
       }
       judge.judge(actual);
     }

@@ -1,5 +1,7 @@
 #include "harness/grade/submission_files.h"
 
+#include <algorithm>
+#include <cctype>
 #include <vector>
 
 namespace glc {
@@ -12,6 +14,23 @@ std::vector<fs::path> components(const fs::path& p) {
   for (const fs::path& part : p)
     if (!part.empty()) parts.push_back(part);
   return parts;
+}
+
+std::string lower(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+// Whether a becomes b by one insertion, deletion or substitution (Levenshtein distance 1).
+bool one_edit_apart(const std::string& a, const std::string& b) {
+  const std::string& shorter = a.size() <= b.size() ? a : b;
+  const std::string& longer = a.size() <= b.size() ? b : a;
+  if (longer.size() - shorter.size() > 1) return false;
+  std::size_t i = 0;
+  while (i < shorter.size() && shorter[i] == longer[i]) ++i;
+  if (i == longer.size()) return false;  // equal
+  const std::size_t skip = shorter.size() == longer.size() ? 1 : 0;
+  return shorter.compare(i + skip, std::string::npos, longer, i + 1, std::string::npos) == 0;
 }
 
 bool is_not_found(const std::error_code& ec) {
@@ -50,6 +69,22 @@ SubmissionFile check_submission_file(const fs::path& folder, const std::string& 
   if (!fs::is_regular_file(fs::status(target, ec)) || ec)
     return {SubmissionFile::Problem::missing, ""};
   return {};
+}
+
+std::string near_miss(const fs::path& folder, const std::string& name) {
+  const fs::path wanted(name);
+  const std::string file = wanted.filename().string();
+  std::error_code ec;
+  std::vector<std::string> found;
+  for (fs::directory_iterator it(folder / wanted.parent_path(), ec), end; !ec && it != end;
+       it.increment(ec)) {
+    const std::string candidate = it->path().filename().string();
+    if (candidate != file && (lower(candidate) == lower(file) || one_edit_apart(candidate, file)))
+      found.push_back(candidate);
+  }
+  if (found.empty()) return "";
+  std::sort(found.begin(), found.end());
+  return (wanted.parent_path() / found.front()).string();
 }
 
 }  // namespace glc

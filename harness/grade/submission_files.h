@@ -23,6 +23,12 @@ struct SubmissionFile {
 // folder or cannot be resolved. Never throws for what is on disk; reads no file's contents.
 SubmissionFile check_submission_file(const std::filesystem::path& folder, const std::string& name);
 
+// A file beside where `name` should be whose name is a likely slip for it: the same but for
+// letter case, or one letter added, dropped or changed ("Phong.frag", "phong.frg" for
+// "phong.frag"). Returns its name (relative like `name`), or "" when there is none. Lists the
+// folder only; reads no file.
+std::string near_miss(const std::filesystem::path& folder, const std::string& name);
+
 // Whether `path` lies under `folder` (not at it), compared component by component, so /a/b/c
 // is under /a/b and /a/bc is not. Both should be canonical (std::filesystem::canonical).
 bool path_is_inside(const std::filesystem::path& folder, const std::filesystem::path& path);

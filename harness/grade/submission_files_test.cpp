@@ -94,3 +94,19 @@ TEST_CASE("a path is inside a folder when the folder's components all lead it") 
   CHECK(!glc::path_is_inside("/a/b", "/a"));
   CHECK(!glc::path_is_inside("/a/b", "/etc/shadow"));
 }
+
+TEST_CASE("a near miss is a file differing in letter case or by one letter, never the file") {
+  const fs::path dir = fresh_dir("near_miss");
+  write(dir / "a/Phong.frag");
+  write(dir / "b/phong.frg");
+  write(dir / "c/phong.frag.txt");
+  write(dir / "d/sub/phong.vert");
+  write(dir / "e/phonk.frag");
+  CHECK(glc::near_miss(dir / "a", "phong.frag") == "Phong.frag");
+  CHECK(glc::near_miss(dir / "b", "phong.frag") == "phong.frg");
+  CHECK(glc::near_miss(dir / "c", "phong.frag").empty());  // four letters more
+  CHECK(glc::near_miss(dir / "d", "sub/phong.frag").empty());
+  CHECK(glc::near_miss(dir / "d", "sub/phong.vrt") == "sub/phong.vert");
+  CHECK(glc::near_miss(dir / "e", "phong.frag") == "phonk.frag");
+  CHECK(glc::near_miss(dir / "nowhere", "phong.frag").empty());
+}
