@@ -10,6 +10,7 @@
 #include <yaml-cpp/yaml.h>
 #include <catch2/catch.hpp>
 
+#include "tests/csv_oracle.h"
 #include "tests/run_helpers.h"
 
 namespace glc::test {
@@ -18,33 +19,6 @@ namespace {
 const std::string kSource = GLC_SOURCE_DIR;
 const std::string kSubmissions = kSource + "/examples/grading/submissions";
 const std::string kRubric = kSource + "/examples/grading/class_rubric.yaml";
-
-// RFC 4180 records: fields split on commas outside quotes, "" inside quotes is a quote.
-std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
-  std::vector<std::vector<std::string>> rows(1, std::vector<std::string>(1));
-  bool quoted_field = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (quoted_field) {
-      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"')
-        rows.back().back() += text[++i];
-      else if (c == '"')
-        quoted_field = false;
-      else
-        rows.back().back() += c;
-    } else if (c == '"') {
-      quoted_field = true;
-    } else if (c == ',') {
-      rows.back().emplace_back();
-    } else if (c == '\n') {
-      rows.emplace_back(1);
-    } else if (c != '\r') {
-      rows.back().back() += c;
-    }
-  }
-  if (rows.back().size() == 1 && rows.back()[0].empty()) rows.pop_back();
-  return rows;
-}
 
 // class.csv's rows by student: column name -> value.
 std::map<std::string, std::map<std::string, std::string>> csv_by_student(const fs::path& csv) {

@@ -13,6 +13,7 @@
 
 #include "harness/case/load_case.h"
 #include "harness/grade/grade_rubric.h"
+#include "tests/csv_oracle.h"
 #include "tests/run_helpers.h"
 
 namespace glc::test {
@@ -35,33 +36,6 @@ std::string grade_args(const fs::path& submissions, const fs::path& rubric, cons
                        const std::string& more = "") {
   return "grade " + in_quotes(submissions) + " --rubric " + in_quotes(rubric) + " --out " +
          in_quotes(out) + " --cases-root " + in_quotes(kSource + "/cases") + " " + more;
-}
-
-// RFC 4180 records: fields split on commas outside quotes, "" inside quotes is a quote.
-std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
-  std::vector<std::vector<std::string>> rows(1, std::vector<std::string>(1));
-  bool quoted_field = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (quoted_field) {
-      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"')
-        rows.back().back() += text[++i];
-      else if (c == '"')
-        quoted_field = false;
-      else
-        rows.back().back() += c;
-    } else if (c == '"') {
-      quoted_field = true;
-    } else if (c == ',') {
-      rows.back().emplace_back();
-    } else if (c == '\n') {
-      rows.emplace_back(1);
-    } else if (c != '\r') {
-      rows.back().back() += c;
-    }
-  }
-  if (rows.back().size() == 1 && rows.back()[0].empty()) rows.pop_back();
-  return rows;
 }
 
 // A copy of the sample's correct student at `to`.
