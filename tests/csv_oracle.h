@@ -3,8 +3,13 @@
 // reader.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "tests/run_helpers.h"
 
 namespace glc::test {
 
@@ -33,6 +38,19 @@ inline std::vector<std::vector<std::string>> parse_csv(const std::string& text) 
   }
   if (rows.back().size() == 1 && rows.back()[0].empty()) rows.pop_back();
   return rows;
+}
+
+// class.csv's rows by student: column name -> value.
+inline std::map<std::string, std::map<std::string, std::string>> csv_by_student(
+    const fs::path& csv) {
+  const auto rows = parse_csv(read_text(csv));
+  std::map<std::string, std::map<std::string, std::string>> out;
+  REQUIRE(!rows.empty());
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    REQUIRE(rows[r].size() == rows[0].size());
+    for (std::size_t c = 0; c < rows[0].size(); ++c) out[rows[r][0]][rows[0][c]] = rows[r][c];
+  }
+  return out;
 }
 
 }  // namespace glc::test

@@ -20,18 +20,6 @@ const std::string kSource = GLC_SOURCE_DIR;
 const std::string kSubmissions = kSource + "/examples/grading/submissions";
 const std::string kRubric = kSource + "/examples/grading/class_rubric.yaml";
 
-// class.csv's rows by student: column name -> value.
-std::map<std::string, std::map<std::string, std::string>> csv_by_student(const fs::path& csv) {
-  const auto rows = parse_csv(read_text(csv));
-  std::map<std::string, std::map<std::string, std::string>> out;
-  REQUIRE(!rows.empty());
-  for (std::size_t r = 1; r < rows.size(); ++r) {
-    REQUIRE(rows[r].size() == rows[0].size());
-    for (std::size_t c = 0; c < rows[0].size(); ++c) out[rows[r][0]][rows[0][c]] = rows[r][c];
-  }
-  return out;
-}
-
 // The items of a student's results.json (Gradescope's format) whose machine-readable
 // diagnosis, extra_data.diagnosis, names `mistake`; and every item's diagnosis, for the log.
 std::vector<std::string> items_diagnosed(const fs::path& results, const std::string& mistake,

@@ -52,18 +52,6 @@ std::string all_files_text(const fs::path& dir) {
   return text;
 }
 
-// Rows by student: column name -> value.
-std::map<std::string, std::map<std::string, std::string>> csv_by_student(const fs::path& csv) {
-  const auto rows = parse_csv(read_text(csv));
-  std::map<std::string, std::map<std::string, std::string>> out;
-  REQUIRE(!rows.empty());
-  for (std::size_t r = 1; r < rows.size(); ++r) {
-    REQUIRE(rows[r].size() == rows[0].size());
-    for (std::size_t c = 0; c < rows[0].size(); ++c) out[rows[r][0]][rows[0][c]] = rows[r][c];
-  }
-  return out;
-}
-
 TEST_CASE("grade: the sample class gets its marks, one report per student and a class CSV") {
   const fs::path out = fresh_dir("grade_class");
   // The four students of the README's table (others added to the sample grade elsewhere).
