@@ -51,7 +51,7 @@ constexpr Command kCommands[] = {
      &kBenchHelp},
     {"view", cmd_view,
      "view CASE [--backend B] [--diff] [--frames N] [--screenshot OUT.png]\n      interactive "
-     "window, reloads the case on save; keys 1-9 backend, D diff, Esc quit",
+     "window, reloads the case on save; keys 1-9 and 0 backend, D diff, Esc quit",
      &kViewHelp},
 };
 
