@@ -16,6 +16,12 @@ std::optional<YAML::Node> probe_record(const YAML::Node& results) {
   return std::nullopt;
 }
 
+// `glconform run` on DIR/cases, as the case root, into DIR/out.
+CommandResult run_cases_of(const fs::path& dir) {
+  return run_glconform("run '" + (dir / "cases").string() + "' --cases-root '" +
+                       (dir / "cases").string() + "' --out '" + (dir / "out").string() + "'");
+}
+
 TEST_CASE("run: the built-in state probe reports the default light's half vector as known") {
   const fs::path dir = fresh_dir("builtin_state_known");
   const std::string cases = std::string(GLC_SOURCE_DIR) + "/cases";
@@ -50,9 +56,7 @@ TEST_CASE("run: a light moved off its default position has a matching half vecto
   write_text(dir / "cases/moved.yaml",
              "lights:\n  - index: 0\n    position: [1, 0, 1, 0]\nenable: [lighting]\n"
              "draws:\n  - mesh: {grid: {n: 1, size: 1}}\n");
-  const CommandResult r =
-      run_glconform("run '" + (dir / "cases").string() + "' --cases-root '" +
-                    (dir / "cases").string() + "' --out '" + (dir / "out").string() + "'");
+  const CommandResult r = run_cases_of(dir);
   INFO(r.output);
   const YAML::Node json = YAML::LoadFile((dir / "out/results.json").string());
   const std::optional<YAML::Node> found = probe_record(json["results"]);
@@ -75,9 +79,7 @@ TEST_CASE("run: a case compared on the CPU references only is not probed") {
   write_text(dir / "cases/cpu.yaml",
              "lights:\n  - index: 0\nenable: [lighting]\ndraws:\n  - mesh: {grid: {n: 1}}\n"
              "expect:\n  compare:\n    - {expected: reference, actual: reference-float}\n");
-  const CommandResult r =
-      run_glconform("run '" + (dir / "cases").string() + "' --cases-root '" +
-                    (dir / "cases").string() + "' --out '" + (dir / "out").string() + "'");
+  const CommandResult r = run_cases_of(dir);
   INFO(r.output);
   CHECK(r.exit_code == 0);
   const YAML::Node json = YAML::LoadFile((dir / "out/results.json").string());
