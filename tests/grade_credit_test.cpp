@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 #include <catch2/catch.hpp>
 
+#include "tests/csv_oracle.h"
 #include "tests/run_helpers.h"
 
 namespace glc::test {
@@ -52,6 +53,35 @@ TEST_CASE("grade: the rubric chooses how an item's points are earned") {
   CHECK(bob_score("credit_tiers_tight", ", credit: tiers, tiers: [{max_lsb: 4, share: 0.5}]") == 0);
   CHECK(bob_score("credit_tiers_loose", ", credit: tiers, tiers: [{max_lsb: 255, share: 0.25}]") ==
         1);
+}
+
+TEST_CASE("grade: class.csv gives each item's points under partial credit, kept by a regrade") {
+  const double share = bob_score("credit_csv", ", credit: pixel_share");
+  const fs::path dir = fs::path(GLC_BINARY_DIR) / "test-output" / "credit_csv";  // bob_score's
+  const std::string item = "basics/specular_32";
+  const auto bob = [&] { return csv_by_student(dir / "out/class.csv").at("bob_reflection"); };
+  // The comparer's verdict stays pass or fail; the points column holds the partial credit.
+  CHECK(bob().at(item) == "fail");
+  CHECK(std::stod(bob().at(item + " points")) == Approx(share).margin(0.005));
+  CHECK(std::stod(bob().at("points")) == Approx(share).margin(0.005));
+  CHECK_THAT(bob().at(item + " diagnosis"), Catch::Contains("reflection_specular"));
+  // Regrading another student alone keeps Bob's row, partial points and diagnosis included.
+  const fs::path again = dir / "again";
+  fs::create_directories(again);
+  fs::copy(kSource + "/examples/grading/submissions/alice_correct", again / "alice_correct");
+  const std::string before = bob().at(item + " points");
+  const CommandResult r = run_glconform(
+      "grade '" + again.string() + "' --rubric '" + (dir / "rubric.yaml").string() + "' --out '" +
+      (dir / "out").string() + "' --cases-root '" + kSource + "/cases'");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  const auto rows = csv_by_student(dir / "out/class.csv");
+  REQUIRE(rows.size() == 2);
+  CHECK(rows.at("bob_reflection").at(item + " points") == before);
+  CHECK_THAT(rows.at("bob_reflection").at(item + " diagnosis"),
+             Catch::Contains("reflection_specular"));
+  CHECK(rows.at("alice_correct").at(item) == "pass");
+  CHECK(rows.at("alice_correct").at(item + " points") == "4");
 }
 
 TEST_CASE("grade: a bad credit rule or accepted reading is refused at its place") {

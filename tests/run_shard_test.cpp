@@ -3,6 +3,7 @@
 
 #include "harness/backends/catalog.h"
 #include "harness/suite/run_plan.h"
+#include "harness/text/shard.h"
 
 namespace glc {
 namespace {

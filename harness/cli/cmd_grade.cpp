@@ -10,16 +10,24 @@
 #include "harness/cli/bad_input.h"
 #include "harness/cli/cli.h"
 #include "harness/cli/grade_options.h"
-#include "harness/grade/grade_csv.h"
-#include "harness/grade/grade_index.h"
+#include "harness/grade/grade_class_files.h"
 #include "harness/grade/grade_merge.h"
 #include "harness/grade/grade_single.h"
 #include "harness/grade/grade_summary.h"
 #include "harness/grade/grade_text.h"
-#include "harness/report/atomic_file.h"
+#include "harness/text/shard.h"
 
 namespace glc {
 namespace {
+
+// The students `--shard I/N` grades (in_shard of their id); all of them without --shard.
+std::vector<Submission> shard_of(std::vector<Submission> all, const GradeOptions& options) {
+  if (options.shard_count == 1) return all;
+  std::vector<Submission> mine;
+  for (Submission& s : all)
+    if (in_shard(s.student, options.shard_index, options.shard_count)) mine.push_back(std::move(s));
+  return mine;  // may be empty: a CI matrix can have more shards than students
+}
 
 int grade_one(const GradeOptions& options, const Rubric& rubric, const Submission& submission,
               const std::vector<RenderResult>& expected) {
@@ -49,7 +57,7 @@ int cmd_grade(const Args& args) {
         options = parse_grade_options(args);
         rubric = load_rubric(options.rubric, options.cases_root);
         if (options.submission.empty())
-          submissions = find_submissions(options.submissions, options.out_dir);
+          submissions = shard_of(find_submissions(options.submissions, options.out_dir), options);
         else
           submissions = {single_submission(options.submission, rubric)};
       }))
@@ -69,8 +77,8 @@ int cmd_grade(const Args& args) {
       rubric, options.out_dir, grade_class(rubric, expected, submissions, options, stderr));
   const std::filesystem::path out(options.out_dir);
   try {
-    write_file_atomically((out / "class.csv").string(), class_csv(rubric, merged.grades));
-    write_file_atomically((out / "index.html").string(), class_index_html(rubric, merged.grades));
+    write_class_files(rubric, options.out_dir, merged.grades,
+                      ClassShard{options.shard_index, options.shard_count});
   } catch (const std::exception& e) {
     std::fprintf(stderr, "glconform grade: %s\n", e.what());
     return 1;

@@ -35,6 +35,7 @@ exit: 0 every comparison passed or failed as a recorded known deviation; 1 any f
 
 const char* const kMergeHelp =
     R"(usage: glconform merge DIR... --out DIR [--junit FILE] [--allow-incomplete]
+       glconform merge CLASS_DIR... --rubric RUBRIC.yaml --out DIR [--cases-root DIR]
 
 Joins the reports of the shards of one run (`glconform run --shard I/N --out DIR`, one folder
 each, as CI matrix jobs or job array tasks leave them) into the report one run would have
@@ -44,11 +45,18 @@ all from the same N, each complete, no case in two shards, every image present. 
 copies) each shard's images into DIR/images/ and writes DIR/results.json, DIR/report.html and
 the JUnit file with the writers `run` uses. See docs/sharding.md.
 
+Class folders (`glconform grade --shard I/N --out CLASS_DIR`, each holding grade.json) are
+joined the same way, with the rubric they were graded with: every shard present once, no
+student in two; then each student's folders are linked (or copied) into DIR and DIR/class.csv,
+DIR/index.html and DIR/grade.json are written over the whole class.
+
 options:
   --out DIR            the merged report's folder (required; not one of the shards)
   --junit FILE         also write a JUnit XML file (default: none)
   --allow-incomplete   admit shards whose run was interrupted; the merged report is marked
                        incomplete (default: refused)
+  --rubric FILE        the rubric of the class folders (required for them, refused otherwise)
+  --cases-root DIR     folder the rubric's case paths are relative to (default: cases)
   -h, --help           this text
 
 exit: 0 every comparison passed or failed as a recorded known deviation; 1 any failure, crash,
@@ -134,6 +142,8 @@ options:
   --timeout S        seconds before one render is killed, in (0, 3600] (default: the rubric's)
   --cases-root DIR   folder the rubric's case paths are relative to, after the rubric's own
                      folder and its cases_root (default: cases)
+  --shard I/N        grade only the students shard I of N holds (a hash of the id, stable
+                     across runs); join the class folders with `glconform merge --rubric`
   -h, --help         this text
 
 exit: 0 graded, whatever the students scored; 1 the expected images or the class files (or

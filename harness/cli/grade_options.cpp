@@ -37,12 +37,17 @@ GradeOptions parse_grade_options(const Args& args) {
       o.submission = v;
     else if (a == "--results")
       o.results = v;
-    else
+    else if (a == "--shard") {
+      const ShardOption shard = parse_shard("--shard", v);
+      o.shard_index = shard.index;
+      o.shard_count = shard.count;
+    } else
       throw std::invalid_argument("unknown option '" + a + "'");
   }
   if (o.rubric.empty()) throw std::invalid_argument("--rubric is required");
   o.command = command_line(args);
   if (!o.submission.empty() || !o.results.empty()) {  // Gradescope's layout: one submission
+    if (o.shard_count > 1) throw std::invalid_argument("--shard splits a class, not --submission");
     if (!positional.empty() || !o.out_dir.empty())
       throw std::invalid_argument(
           "--submission grades one folder into --results; SUBMISSIONS and --out are for a class");

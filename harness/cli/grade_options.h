@@ -8,7 +8,7 @@ namespace glc {
 
 inline constexpr const char* kGradeUsage =
     "usage: glconform grade SUBMISSIONS --rubric RUBRIC.yaml --out DIR [-j N] [--timeout S] "
-    "[--cases-root DIR]\n"
+    "[--cases-root DIR] [--shard I/N]\n"
     "       glconform grade --submission DIR --rubric RUBRIC.yaml --results FILE [--timeout S] "
     "[--cases-root DIR]";
 

@@ -69,4 +69,16 @@ int parse_positive_int(const std::string& option, const std::string& text) {
   return value;
 }
 
+ShardOption parse_shard(const std::string& option, const std::string& text) {
+  const std::size_t slash = text.find('/');
+  if (slash == std::string::npos)
+    throw std::invalid_argument(option + " must be I/N (e.g. 2/4), got '" + text + "'");
+  ShardOption s;
+  s.index = parse_positive_int(option + " I", text.substr(0, slash));
+  s.count = parse_positive_int(option + " N", text.substr(slash + 1));
+  if (s.index > s.count)
+    throw std::invalid_argument(option + " must be I/N with 1 <= I <= N, got " + text);
+  return s;
+}
+
 }  // namespace glc

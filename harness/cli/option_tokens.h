@@ -29,6 +29,14 @@ std::vector<std::string> split_commas(const std::string& text);
 // A whole number >= 1, else std::invalid_argument naming the option and the text.
 int parse_positive_int(const std::string& option, const std::string& text);
 
+struct ShardOption {
+  int index = 1;  // 1-based, as CI matrices count
+  int count = 1;
+};
+
+// "I/N" with 1 <= I <= N (`--shard 2/4`), else std::invalid_argument naming `option`.
+ShardOption parse_shard(const std::string& option, const std::string& text);
+
 // Seconds in (0, kMaxTimeoutSeconds], else std::invalid_argument naming the option: NaN, an
 // infinity or 1e308 would turn the time limit off.
 double parse_timeout(const std::string& option, const std::string& text);

@@ -5,18 +5,6 @@
 #include "harness/cli/option_tokens.h"
 
 namespace glc {
-namespace {
-
-void parse_shard(const std::string& text, RunSelection& s) {
-  const std::size_t slash = text.find('/');
-  if (slash == std::string::npos)
-    throw std::invalid_argument("--shard must be I/N (e.g. 2/4), got '" + text + "'");
-  s.shard_index = parse_positive_int("--shard I", text.substr(0, slash));
-  s.shard_count = parse_positive_int("--shard N", text.substr(slash + 1));
-}
-
-}  // namespace
-
 RunOptions parse_run_options(const Args& args) {
   RunOptions o;
   std::vector<std::string> paths;
@@ -33,9 +21,11 @@ RunOptions parse_run_options(const Args& args) {
       o.runner.junit = v;
     else if (a == "-j" || a == "--jobs")
       o.runner.jobs = parse_positive_int(a, v);
-    else if (a == "--shard")
-      parse_shard(v, o.selection);
-    else if (a == "--filter")
+    else if (a == "--shard") {
+      const ShardOption shard = parse_shard("--shard", v);
+      o.selection.shard_index = shard.index;
+      o.selection.shard_count = shard.count;
+    } else if (a == "--filter")
       o.selection.filter = v;
     else if (a == "--cases-root")
       o.selection.cases_root = v;

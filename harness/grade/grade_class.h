@@ -24,6 +24,9 @@ struct GradeOptions {
   int jobs = 1;
   std::optional<double> timeout_seconds{};  // overrides the rubric's
   std::string command{};                    // recorded in every staff report
+  // --shard I/N: grade only the students in_shard (harness/text/shard.h) puts in shard I.
+  int shard_index = 1;
+  int shard_count = 1;
 };
 
 // One per sub-folder of `dir` (its name is the student id), sorted by id; hidden folders and

@@ -60,6 +60,8 @@ std::vector<std::string> class_csv_header(const Rubric& rubric) {
   for (const RubricItem& item : rubric.items) {
     header.push_back(item.loaded.name);
     header.push_back(item.loaded.name + " max LSB");
+    header.push_back(item.loaded.name + " points");
+    header.push_back(item.loaded.name + " diagnosis");
   }
   header.push_back("note");
   return header;
@@ -73,6 +75,10 @@ std::string class_csv(const Rubric& rubric, const std::vector<StudentGrade>& gra
     for (const ItemGrade& item : g.items) {
       fields.push_back(item.passed ? "pass" : "fail");
       fields.push_back(item.max_difference < 0 ? "" : std::to_string(item.max_difference));
+      fields.push_back(points_text(item.points));
+      std::string names;
+      for (const std::string& name : item.diagnosis) names += (names.empty() ? "" : " ") + name;
+      fields.push_back(names);
     }
     fields.push_back(g.note);
     text += row(fields);

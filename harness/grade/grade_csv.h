@@ -1,7 +1,9 @@
 // DIR/class.csv (RFC 4180): one row per student, sorted by student id: student, points,
-// max_points, percent, status, then per rubric item "<case>" (pass or fail) and
-// "<case> max LSB" (the largest per-channel difference, empty without an image), then note
-// (why the status is not graded).
+// max_points, percent, status, then per rubric item "<case>" (pass or fail: the comparer's
+// verdict), "<case> max LSB" (the largest per-channel difference, empty without an image),
+// "<case> points" (what the item earned under its credit rule, partial credit included) and
+// "<case> diagnosis" (the mistakes diagnosis.h named, space-separated), then note (why the
+// status is not graded).
 #pragma once
 
 #include <string>

@@ -32,11 +32,30 @@ double number_or_zero(const std::string& text) {
   }
 }
 
-// A row class_csv wrote, back as a grade; nullopt when it is not one.
-std::optional<StudentGrade> grade_of_row(const Rubric& rubric,
-                                         const std::vector<std::string>& row) {
+// The fields class_csv writes per rubric item, after the five of the student.
+constexpr std::size_t kItemFields = 4;
+
+// The mistake names of a "<case> diagnosis" field.
+std::vector<std::string> names_of(const std::string& field) {
+  std::vector<std::string> names;
+  std::string name;
+  for (const char c : field + " ") {
+    if (c != ' ') {
+      name += c;
+    } else if (!name.empty()) {
+      names.push_back(name);
+      name.clear();
+    }
+  }
+  return names;
+}
+
+}  // namespace
+
+std::optional<StudentGrade> grade_of_csv_row(const Rubric& rubric,
+                                             const std::vector<std::string>& row) {
   const std::size_t items = rubric.items.size();
-  if (row.size() != 6 + 2 * items) return std::nullopt;
+  if (row.size() != 6 + kItemFields * items) return std::nullopt;
   const std::optional<GradeStatus> status = status_named(row[4]);
   if (!status || !is_student_id(row[0])) return std::nullopt;
   StudentGrade g;
@@ -46,31 +65,32 @@ std::optional<StudentGrade> grade_of_row(const Rubric& rubric,
   g.status = *status;
   g.note = g.note_detail = row.back();
   for (std::size_t i = 0; i < items; ++i) {
+    const std::size_t at = 5 + kItemFields * i;
     ItemGrade item;
-    item.passed = row[5 + 2 * i] == "pass";
-    item.points = item.passed ? rubric.items[i].points : 0;
+    item.passed = row[at] == "pass";
     item.status = item.passed ? Status::pass : Status::fail;
-    const std::string& lsb = row[6 + 2 * i];
+    const std::string& lsb = row[at + 1];
     item.max_difference = lsb.empty() ? -1 : static_cast<int>(number_or_zero(lsb));
+    item.points = number_or_zero(row[at + 2]);
+    const double max_points = rubric.items[i].points;
+    item.share = max_points > 0 ? item.points / max_points : 0;
+    item.diagnosis = names_of(row[at + 3]);
     g.items.push_back(item);
   }
   return g;
 }
 
-std::string read_all(const fs::path& path) {
+std::string read_all_text(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-// The student ids a class file CSV field holds: class_csv prefixes a formula-like id with '.
-std::string id_of_field(const std::string& field) {
+std::string student_id_of_field(const std::string& field) {
   return field.size() > 1 && field.front() == '\'' &&
                  std::string_view("=+-@\t\r").find(field[1]) != std::string_view::npos
              ? field.substr(1)
              : field;
 }
-
-}  // namespace
 
 MergedClass merge_with_earlier(const Rubric& rubric, const std::string& out_dir,
                                std::vector<StudentGrade> graded) {
@@ -80,14 +100,15 @@ MergedClass merge_with_earlier(const Rubric& rubric, const std::string& out_dir,
   const fs::path csv = fs::path(out_dir) / "class.csv";
   std::error_code ec;
   if (fs::is_regular_file(csv, ec)) {
-    const auto rows = parse_csv(read_all(csv));
+    const auto rows = parse_csv(read_all_text(csv));
     const bool same_columns = !rows.empty() && rows.front() == class_csv_header(rubric);
     for (std::size_t r = 1; r < rows.size(); ++r) {
       std::vector<std::string> row = rows[r];
       if (row.empty()) continue;
-      row[0] = id_of_field(row[0]);
+      row[0] = student_id_of_field(row[0]);
       if (now.count(row[0])) continue;
-      std::optional<StudentGrade> earlier = same_columns ? grade_of_row(rubric, row) : std::nullopt;
+      std::optional<StudentGrade> earlier =
+          same_columns ? grade_of_csv_row(rubric, row) : std::nullopt;
       if (earlier && fs::is_directory(student_folder(out_dir, earlier->student), ec)) {
         graded.push_back(std::move(*earlier));
         ++merged.kept;

@@ -6,6 +6,8 @@
 // claims results class.csv does not.
 #pragma once
 
+#include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +26,17 @@ struct MergedClass {
 // status, note), for students not in `graded`.
 MergedClass merge_with_earlier(const Rubric& rubric, const std::string& out_dir,
                                std::vector<StudentGrade> graded);
+
+// A row of class.csv (grade_csv.h) read back as a grade: the items' verdict, points, largest
+// difference and diagnosis, the status and note; nullopt when the row does not fit the rubric.
+std::optional<StudentGrade> grade_of_csv_row(const Rubric& rubric,
+                                             const std::vector<std::string>& row);
+
+// The student id a class.csv field holds: class_csv prefixes a formula-like id with '.
+std::string student_id_of_field(const std::string& field);
+
+// The whole file as bytes; "" when it cannot be read.
+std::string read_all_text(const std::filesystem::path& path);
 
 // Deletes OUT/students/<id> and OUT/staff/<id> for each folder there whose id is not in
 // `grades`. Returns the ids deleted.

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "harness/backends/catalog.h"
+#include "harness/text/shard.h"
 
 namespace glc {
 namespace {
@@ -39,15 +40,6 @@ std::optional<KnownDeviation> deviation_for(const Expectations& e, const std::st
   return std::nullopt;
 }
 
-std::uint64_t fnv1a(const std::string& text) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (const char c : text) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-
 void check_selection(const RunSelection& s) {
   if (s.shard_count < 1 || s.shard_index < 1 || s.shard_index > s.shard_count)
     throw std::invalid_argument("--shard must be I/N with 1 <= I <= N, got " +
@@ -67,11 +59,6 @@ std::vector<RenderVariant> PlannedCase::renders() const {
       if (std::find(out.begin(), out.end(), *v) == out.end()) out.push_back(*v);
   }
   return out;
-}
-
-bool in_shard(const std::string& case_name, int shard_index, int shard_count) {
-  return static_cast<int>(fnv1a(case_name) % static_cast<std::uint64_t>(shard_count)) ==
-         shard_index - 1;
 }
 
 std::vector<PlannedComparison> plan_comparisons(const LoadedCase& loaded,

@@ -43,10 +43,6 @@ struct RunSelection {
   int shard_count = 1;
 };
 
-// Stable across runs and machines and independent of which other cases exist (a hash of the
-// name), so a CI matrix keeps each case in one shard; the shards partition the suite.
-bool in_shard(const std::string& case_name, int shard_index, int shard_count);
-
 // The comparisons a loaded case asks for, or the defaults (see run_plan.cpp), restricted to
 // `backends` when it is not empty.
 std::vector<PlannedComparison> plan_comparisons(const LoadedCase& loaded,
