@@ -34,6 +34,8 @@ RunOptions parse_run_options(const Args& args) {
   }
   if (!paths.empty()) o.selection.paths = paths;
   o.runner.shard = {o.selection.shard_index, o.selection.shard_count};
+  o.runner.selection = SelectionInfo{o.selection.paths, o.selection.cases_root,
+                                     o.selection.backends, o.selection.filter};
   return o;
 }
 

@@ -172,6 +172,21 @@ Json merged_shards_json(const RunReport& report) {
   return list;
 }
 
+Json texts_json(const std::vector<std::string>& texts) {
+  Json list = Json::array();
+  for (const std::string& t : texts) list.push(Json::string(t));
+  return list;
+}
+
+Json selection_json(const SelectionInfo& s) {
+  Json j = Json::object();
+  j.set("paths", texts_json(s.paths));
+  j.set("cases_root", Json::string(s.cases_root));
+  j.set("backends", texts_json(s.backends));
+  j.set("filter", Json::string(s.filter));
+  return j;
+}
+
 Json counts_json(const RunReport& report) {
   std::map<Status, int> counts;
   for (const ComparisonRecord& r : report.records) ++counts[r.status];
@@ -194,6 +209,7 @@ std::string results_json(const RunReport& report) {
   j.set("cases_done", Json::number(report.cases_done));
   if (report.shard) j.set("shard", shard_json(*report.shard));
   if (!report.merged_shards.empty()) j.set("merged_shards", merged_shards_json(report));
+  if (report.selection) j.set("selection", selection_json(*report.selection));
   j.set("counts", counts_json(report));
   Json coverage = Json::array();
   for (const CoverageRow& row : coverage_rows(report)) {

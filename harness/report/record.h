@@ -113,6 +113,17 @@ struct MergedShard {
   int cases = 0;  // cases_done of the shard
 };
 
+// What a run selected (`glconform run PATHS --cases-root DIR --backends A,B --filter RE`), as
+// typed, so `glconform merge` can refuse shards of different selections.
+struct SelectionInfo {
+  std::vector<std::string> paths{};
+  std::string cases_root{};
+  std::vector<std::string> backends{};  // empty: every backend
+  std::string filter{};                 // empty: no filter
+
+  bool operator==(const SelectionInfo&) const = default;
+};
+
 struct RunReport {
   std::string out_dir;      // where report.html and results.json live
   std::string command;      // the command line, for reproduction
@@ -126,6 +137,7 @@ struct RunReport {
   std::vector<UnwrittenFile> unwritten;      // each file at most once
   std::optional<ShardInfo> shard{};          // set by `glconform run`, unset in a merged report
   std::vector<MergedShard> merged_shards{};  // set by `glconform merge`, in shard order
+  std::optional<SelectionInfo> selection{};  // set by `glconform run`, kept by merge
 
   // A fail, timeout, crash or unexpected pass, or a file of the report not written.
   bool any_run_failure() const;

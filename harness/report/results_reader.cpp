@@ -208,6 +208,15 @@ RunReport parse_results_json(const std::string& text, const std::string& path) {
       report.merged_shards.push_back(std::move(s));
     }
   }
+  if (root["selection"]) {
+    const YAML::Node j = f.member(root, "selection", "an object");
+    SelectionInfo s;
+    s.paths = f.texts(j, "paths");
+    s.cases_root = f.text(j, "cases_root");
+    s.backends = f.texts(j, "backends");
+    s.filter = f.text(j, "filter");
+    report.selection = std::move(s);
+  }
   for (const YAML::Node& r : f.list(root, "results")) report.records.push_back(record_of(f, r));
   return report;
 }

@@ -22,6 +22,7 @@ RunReport everything() {
   report.cases_done = 2;
   report.elapsed_seconds = 12.3456789012345;
   report.shard = ShardInfo{2, 3};
+  report.selection = SelectionInfo{{"cases/spot", "cases/basics"}, "cases", {"osmesa"}, "^spot/"};
   report.merged_shards = {
       {"shard-1", {1, 3}, "glconform run --shard 1/3", "2026-12-16T08:00:00Z", 4.5, 7},
       {"shard-2", {2, 3}, "glconform run --shard 2/3", "2026-12-16T08:01:00Z", 1.0 / 3, 0}};
@@ -141,7 +142,7 @@ std::string error_for(const std::string& from, const std::string& text) {
 
 TEST_CASE("what is not a results.json is refused at FILE:LINE:COL saying what was expected") {
   CHECK(error_for("\"status\": \"expected-fail\"", "\"status\": \"great\"") ==
-        "s/results.json:77:17: unknown status 'great', expected one of pass, expected-fail, "
+        "s/results.json:88:17: unknown status 'great', expected one of pass, expected-fail, "
         "unexpected-pass, fail, probe-fail, timeout, crash, not-supported, skip");
   CHECK(error_for("\"cases_total\": 2", "\"cases_total\": \"2\"") ==
         "s/results.json:8:18: \"cases_total\" must be a number");

@@ -33,7 +33,20 @@ bool same_folder(const std::string& a, const std::string& b) {
   return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec) && !ec;
 }
 
-// Every shard of one split, each once.
+std::string joined(const std::vector<std::string>& texts) {
+  std::string out;
+  for (const std::string& t : texts) out += (out.empty() ? "" : ",") + t;
+  return out;
+}
+
+std::string selection_text(const std::optional<SelectionInfo>& s) {
+  if (!s) return "(no selection recorded)";
+  return "[" + joined(s->paths) + " --cases-root " + s->cases_root +
+         (s->backends.empty() ? "" : " --backends " + joined(s->backends)) +
+         (s->filter.empty() ? "" : " --filter " + s->filter) + "]";
+}
+
+// Every shard of one split, each once, all of the same selection.
 void check_split(const std::vector<ShardReport>& shards) {
   for (const ShardReport& s : shards)
     if (!s.report.shard)
@@ -54,6 +67,14 @@ void check_split(const std::vector<ShardReport>& shards) {
       throw std::invalid_argument("shard " + shard_text(*s.report.shard) +
                                   " is given twice: " + it->second->dir + " and " + s.dir);
   }
+  for (const ShardReport& s : shards)
+    if (s.report.selection != first.report.selection)
+      throw std::invalid_argument(
+          shard_text(first) + " and " + shard_text(s) +
+          " ran different selections (the case paths, --cases-root, --backends or --filter "
+          "differ): " +
+          selection_text(first.report.selection) + " against " +
+          selection_text(s.report.selection) + "; every shard must run the same command");
   const int count = first.report.shard->count;
   std::vector<std::string> missing;
   for (int i = 1; i <= count; ++i)
@@ -133,6 +154,7 @@ RunReport merge_reports(const std::vector<ShardReport>& shards, const MergeOptio
   merged.out_dir = options.out_dir;
   merged.command = options.command;
   merged.complete = true;
+  merged.selection = ordered.front()->report.selection;
   for (const ShardReport* s : ordered) {
     const RunReport& r = s->report;
     if (merged.started_utc.empty() || r.started_utc < merged.started_utc)

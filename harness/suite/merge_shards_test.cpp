@@ -96,6 +96,23 @@ TEST_CASE("a set that is not one run's shards is refused, naming the problem") {
   CHECK_THROWS_WITH(check_shards({shard(1, 1, {"a"})}, out("")), "--out DIR is required");
 }
 
+TEST_CASE("shards of different selections are refused; the merge keeps the selection") {
+  std::vector<ShardReport> shards = {shard(1, 2, {"a"}), shard(2, 2, {"b"})};
+  const SelectionInfo all{{"cases"}, "cases", {}, ""};
+  shards[0].report.selection = shards[1].report.selection = all;
+  CHECK_NOTHROW(check_shards(shards, out()));
+  CHECK(merge_reports(shards, out()).selection == all);
+  shards[1].report.selection->backends = {"osmesa"};
+  CHECK_THROWS_WITH(check_shards(shards, out()),
+                    Catch::Contains("ran different selections") &&
+                        Catch::Contains("[cases --cases-root cases --backends osmesa]"));
+  shards[1].report.selection = all;
+  shards[1].report.selection->filter = "^spot/";
+  CHECK_THROWS_WITH(check_shards(shards, out()), Catch::Contains("--filter ^spot/"));
+  shards[1].report.selection.reset();
+  CHECK_THROWS_WITH(check_shards(shards, out()), Catch::Contains("(no selection recorded)"));
+}
+
 TEST_CASE("an incomplete shard is refused unless allowed, and then the merge is incomplete") {
   std::vector<ShardReport> shards = {shard(1, 2, {"a"}), shard(2, 2, {"b"})};
   shards[1].report.complete = false;

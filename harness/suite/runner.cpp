@@ -31,6 +31,7 @@ class Collector {
     report_.out_dir = options.out_dir;
     report_.command = options.command;
     report_.shard = options.shard;
+    report_.selection = options.selection;
     report_.started_utc = utc_now();
     report_.cases_total = static_cast<int>(plan.size());
     publish();  // an empty, incomplete report exists from the start

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,7 @@ struct RunnerOptions {
   int jobs = 1;         // cases in flight at once
   std::string command;  // recorded in the reports
   ShardInfo shard{};    // recorded in results.json, so `glconform merge` can check the shards
+  std::optional<SelectionInfo> selection{};  // recorded the same way
   std::FILE* progress = stderr;
   bool terminal = false;  // rewrite the progress line in place
 };
