@@ -11,6 +11,7 @@ add_subdirectory(report)
 add_subdirectory(suite)
 add_subdirectory(grade)
 add_subdirectory(bench)
+add_subdirectory(coverage)
 add_subdirectory(view)
 add_subdirectory(cli)
 

@@ -49,6 +49,10 @@ constexpr Command kCommands[] = {
      "bench [CASES...] [--backends A,B] [--repeat N] [--size WxH] [--out DIR]\n      speed vs "
      "accuracy sweep: DIR/bench.csv, DIR/bench.svg, a table of time ratios to the reference",
      &kBenchHelp},
+    {"coverage", cmd_coverage,
+     "coverage [PATHS...] [--out DIR]\n      which GL parameter, mode and boundary value each case "
+     "reaches; exit 0 all reached, 1 a row not reached, 2 bad input",
+     &kCoverageHelp},
     {"view", cmd_view,
      "view CASE [--backend B] [--diff] [--frames N] [--screenshot OUT.png]\n      interactive "
      "window, reloads the case on save; keys 1-9 and 0 backend, D diff, Esc quit",

@@ -168,6 +168,27 @@ options:
 exit: 0 measured and written; 1 a render or a file failed; 2 bad input, nothing written
 )";
 
+const char* const kCoverageHelp = R"(usage: glconform coverage [PATHS...] [options]
+
+Loads every case under PATHS (files or folders; default: the cases root) and prints a table of
+what the cases exercise: every glLight parameter of every light, every glMaterial parameter per
+face, every glLightModel parameter, every colour-material face x mode, the enables, shade model,
+front face, cull face, the glBegin modes, the projection, view, transform and mesh forms, and
+the boundary values of the lighting equation (spot cutoff 0 and 90, a vertex on the spot axis,
+shininess 0 and 128, a terminator inside a primitive, a light at a vertex, ...). A row counts a
+case whose state sets a value other than the GL default where it takes effect, or whose
+geometry reaches the boundary, evaluated in double. Rows no case reaches are flagged NOT
+REACHED. Renders nothing. See docs/coverage.md.
+
+options:
+  --out DIR          also write DIR/coverage.md and DIR/coverage.json (default: none)
+  --cases-root DIR   folder case names are relative to (default: cases)
+  -h, --help         this text
+
+exit: 0 every row is reached; 1 a row is not reached; 2 bad input (options or a case), nothing
+      written; 4 coverage.md or coverage.json could not be written
+)";
+
 const char* const kViewHelp = R"(usage: glconform view CASE [options]
 
 Opens a window showing the case as a backend renders it, 1:1, and reloads the case whenever its
