@@ -50,14 +50,20 @@ class DrawEdges {
     }
   }
 
-  // Sets edge[y * width + x] = 1 near every edge across which the picture may jump.
-  void mark(const CoverageProfile& p, int width, int height, std::vector<std::uint8_t>& edge) {
+  // Sets edge[y * width + x] = 1 near every edge across which the picture may jump. `fast`
+  // (RenderPath::fast) tests only the pixels of each row that can be within reach of the edge,
+  // with the same test, so it marks the same pixels.
+  void mark(const CoverageProfile& p, int width, int height, std::vector<std::uint8_t>& edge,
+            bool fast = false) {
     for (const auto& [key, use] : uses_) {
       if (use.count == 2 && !use.discontinuous) continue;
       const auto& [ax, ay, bx, by, front] = key;
       const double x0 = grid_to_window(ax, p), y0 = grid_to_window(ay, p);
       const double x1 = grid_to_window(bx, p), y1 = grid_to_window(by, p);
-      if (!on_border(x0, x1, width) && !on_border(y0, y1, height))
+      if (on_border(x0, x1, width) || on_border(y0, y1, height)) continue;
+      if (fast)
+        mark_near_segment_by_rows(x0, y0, x1, y1, width, height, edge);
+      else
         mark_near_segment(x0, y0, x1, y1, width, height, edge);
     }
   }
@@ -92,15 +98,50 @@ class DrawEdges {
     const int x1 = std::min(width - 1, int(std::floor(std::max(ax, bx))) + 1);
     const int y0 = std::max(0, int(std::floor(std::min(ay, by))) - 1);
     const int y1 = std::min(height - 1, int(std::floor(std::max(ay, by))) + 1);
+    for (int y = y0; y <= y1; ++y) mark_in_row(ax, ay, bx, by, y, x0, x1, width, edge);
+  }
+
+  // Pixel centres of row y, x0 <= x <= x1, within one pixel of the segment.
+  static void mark_in_row(double ax, double ay, double bx, double by, int y, int x0, int x1,
+                          int width, std::vector<std::uint8_t>& edge) {
     const double dx = bx - ax, dy = by - ay;
     const double length2 = dx * dx + dy * dy;
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) {
-        const double px = x + 0.5 - ax, py = y + 0.5 - ay;
-        const double t = length2 > 0 ? std::clamp((px * dx + py * dy) / length2, 0.0, 1.0) : 0.0;
-        const double ex = px - t * dx, ey = py - t * dy;
-        if (ex * ex + ey * ey <= 1.0) edge[static_cast<std::size_t>(y) * width + x] = 1;
+    for (int x = x0; x <= x1; ++x) {
+      const double px = x + 0.5 - ax, py = y + 0.5 - ay;
+      const double t = length2 > 0 ? std::clamp((px * dx + py * dy) / length2, 0.0, 1.0) : 0.0;
+      const double ex = px - t * dx, ey = py - t * dy;
+      if (ex * ex + ey * ey <= 1.0) edge[static_cast<std::size_t>(y) * width + x] = 1;
+    }
+  }
+
+  // mark_near_segment, testing in each row only the centres whose x lies within two pixels of
+  // the segment's x over the part of it less than one pixel away in y: a centre within one pixel
+  // of the segment is within one pixel in x of its nearest point, whose y is within one pixel
+  // of the row's. The extra pixel of margin covers the rounding of the test.
+  static void mark_near_segment_by_rows(double ax, double ay, double bx, double by, int width,
+                                        int height, std::vector<std::uint8_t>& edge) {
+    const int x0 = std::max(0, int(std::floor(std::min(ax, bx))) - 1);
+    const int x1 = std::min(width - 1, int(std::floor(std::max(ax, bx))) + 1);
+    const int y0 = std::max(0, int(std::floor(std::min(ay, by))) - 1);
+    const int y1 = std::min(height - 1, int(std::floor(std::max(ay, by))) + 1);
+    const double dx = bx - ax, dy = by - ay;
+    for (int y = y0; y <= y1; ++y) {
+      double t_low = 0, t_high = 1;
+      if (dy != 0) {
+        const double t1 = (y + 0.5 - 1 - ay) / dy, t2 = (y + 0.5 + 1 - ay) / dy;
+        t_low = std::clamp(std::min(t1, t2), 0.0, 1.0);
+        t_high = std::clamp(std::max(t1, t2), 0.0, 1.0);
       }
+      const double xa = ax + t_low * dx, xb = ax + t_high * dx;
+      const double from = std::floor(std::min(xa, xb) - 2.5),
+                   to = std::ceil(std::max(xa, xb) + 1.5);
+      if (!(from <= to)) {  // not finite: every pixel of the box, as mark_near_segment does
+        mark_in_row(ax, ay, bx, by, y, x0, x1, width, edge);
+        continue;
+      }
+      const int first = int(std::max(from, double(x0))), last = int(std::min(to, double(x1)));
+      mark_in_row(ax, ay, bx, by, y, first, last, width, edge);
+    }
   }
 
   bool flat_;

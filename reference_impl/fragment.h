@@ -36,6 +36,12 @@ Real clamp01(Real c) {
   return std::clamp(c, Real(0), Real(1));
 }
 
+// Spec 2.14.6: lit colours are clamped to [0, 1] before rasterization.
+template <typename Real>
+RVec4<Real> clamped(const RVec4<Real>& c) {
+  return {clamp01(c.r), clamp01(c.g), clamp01(c.b), clamp01(c.a)};
+}
+
 // Colour sum (spec 3.9): primary + secondary, each component clamped to [0, 1]. Alpha is the
 // primary's (the secondary colour has no alpha in the sum).
 template <typename Real>

@@ -47,6 +47,10 @@ struct PixelBox {
   int x0 = 0, y0 = 0, x1 = -1, y1 = -1;  // inclusive; empty when x1 < x0 or y1 < y0
 };
 
+struct PixelRun {
+  int first = 0, last = -1;  // inclusive
+};
+
 // One triangle's coverage: orientation made counter-clockwise, one edge function and tie
 // decision per edge.
 class TriangleCoverage {
@@ -58,6 +62,18 @@ class TriangleCoverage {
   // The pixels whose centres lie in the triangle's bounding box, clipped to width x height.
   PixelBox bounds(int width, int height) const;
   bool covers(int pixel_x, int pixel_y) const;
+  // covers(x, pixel_y) for x = x0 .. x1 into mask[x - x0] (1 covered, 0 not), with the same
+  // operations per pixel and the terms that depend only on the row computed once (the fast path,
+  // fast_fragments.h).
+  void cover_row(int pixel_y, int x0, int x1, std::uint8_t* mask) const;
+  // Whether every edge function covers() evaluates on a width x height framebuffer is an
+  // integer small enough for its doubles to be exact: a snapping profile, finite vertices and
+  // pixel centres within 2^24 grid units of the origin.
+  bool integer_grid(int width, int height) const;
+  // With integer_grid(): the covered pixels of row pixel_y within [x0, x1], first to last (a
+  // triangle meets a row in one run), solved from the same edge functions in exact integer
+  // arithmetic, so the run is exactly the pixels covers() accepts. Empty when last < first.
+  PixelRun covered_run(int pixel_y, int x0, int x1) const;
 
  private:
   struct Edge {

@@ -1,20 +1,25 @@
 // The reference pipeline in spec order (docs/architecture.md): vertex stage and lighting
 // (lighting.h), primitive assembly, clipping, perspective division and viewport, facing and
 // culling, rasterization, per-fragment shading, depth test, write. Single-threaded, so the same
-// Scene always gives the same bits.
+// Scene always gives the same bits. This file is the straightforward path, one pixel at a time;
+// RenderPath::fast hands each rasterized triangle to fast_fragments.h instead, which gives the
+// same bits (docs/fast-reference.md).
 #include "reference_impl/render.h"
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "reference_impl/clipping.h"
 #include "reference_impl/edge_mask.h"
 #include "reference_impl/facing.h"
+#include "reference_impl/fast_fragments.h"
 #include "reference_impl/fragment.h"
 #include "reference_impl/lighting.h"
 #include "reference_impl/primitive_assembly.h"
 #include "reference_impl/rasterizer.h"
+#include "reference_impl/render_target.h"
 #include "reference_impl/viewport.h"
 
 namespace glc {
@@ -45,32 +50,6 @@ void write4(std::array<Real, kMaxVaryings>& v, int slot, const RVec4<Real>& valu
   for (int i = 0; i < 4; ++i) v[slot + i] = value[i];
 }
 
-// Spec 2.14.6: lit colours are clamped to [0, 1] before rasterization.
-template <typename Real>
-RVec4<Real> clamped(const RVec4<Real>& c) {
-  return {clamp01(c.r), clamp01(c.g), clamp01(c.b), clamp01(c.a)};
-}
-
-template <typename Real>
-struct Framebuffer {
-  int width = 0, height = 0;
-  std::vector<RVec4<Real>> color;  // clamped, before conversion to 8 bits
-  std::vector<std::uint32_t> depth;
-  std::vector<std::uint8_t> undefined;
-  std::vector<std::uint8_t> edge;
-
-  Framebuffer(const Scene& scene, const CoverageProfile& profile)
-      : width(scene.width), height(scene.height) {
-    const std::size_t n = static_cast<std::size_t>(width) * height;
-    const RVec4<Real> clear = clamped(RVec4<Real>(scene.clear_color));
-    color.assign(n, clear);
-    depth.assign(n, to_depth24(static_cast<Real>(scene.clear_depth), profile.depth_rounding));
-    undefined.assign(n, 0);
-    edge.assign(n, 0);
-  }
-  std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * width + x; }
-};
-
 // One polygon after clipping and the viewport, with what every fragment of it shares.
 template <typename Real>
 struct WindowPolygon {
@@ -85,14 +64,20 @@ template <typename Real>
 class DrawRenderer {
  public:
   DrawRenderer(const Draw& draw, const Scene& scene, const RenderOptions& options,
-               Framebuffer<Real>& fb)
+               RenderTarget<Real>& fb)
       : draw_(draw),
         options_(options),
         fb_(fb),
         setup_(make_draw_setup<Real>(draw, options.mistakes)),
         viewport_{scene.width, scene.height, scene.depth_range_near, scene.depth_range_far},
         phong_(options.shading == Shading::phong && draw.state.enable.lighting),
-        flat_(!phong_ && draw.state.shade_model == ShadeModel::flat) {}
+        flat_(!phong_ && draw.state.shade_model == ShadeModel::flat) {
+    if (options.path == RenderPath::fast)
+      fast_.emplace(FastDraw<Real>{flat_, phong_, draw.state.enable.depth_test,
+                                   options.coverage.depth_rounding, &setup_,
+                                   options.mistakes.unnormalized_interpolated_normal},
+                    fb_);
+  }
 
   void run() {
     transform_and_light();
@@ -101,7 +86,7 @@ class DrawRenderer {
         flat_ ? QuadDiagonal::v1_v3 : options_.coverage.smooth_quad_diagonal;
     for (const AssembledTriangle& t : assemble(draw_.primitive, int(eye_.size()), diagonal))
       draw(t);
-    edges_.mark(options_.coverage, fb_.width, fb_.height, fb_.edge);
+    edges_.mark(options_.coverage, fb_.width, fb_.height, fb_.edge, fast_.has_value());
   }
 
  private:
@@ -173,6 +158,10 @@ class DrawRenderer {
     const std::array<const std::array<Real, kMaxVaryings>*, 3> varyings = {
         &tri[0]->varyings, &tri[1]->varyings, &tri[2]->varyings};
     edges_.add_triangle(grid, varyings, w.front, w.flat_color);
+    if (fast_) {
+      fast_->draw({tri, w.back_colors, w.flat_color, w.flat_undefined}, coverage);
+      return;
+    }
     rasterize_triangle(coverage, fb_.width, fb_.height,
                        [&](int x, int y) { fragment(tri, w, x, y); });
   }
@@ -230,7 +219,7 @@ class DrawRenderer {
 
   const Draw& draw_;
   const RenderOptions& options_;
-  Framebuffer<Real>& fb_;
+  RenderTarget<Real>& fb_;
   DrawSetup<Real> setup_;
   Viewport viewport_;
   // Phong lights per fragment whenever lighting is on, whatever the shade model; without
@@ -240,27 +229,34 @@ class DrawRenderer {
   std::vector<EyeVertex<Real>> eye_;
   std::vector<LitColors<Real>> lit_;
   DrawEdges<Real> edges_{flat_};
+  std::optional<FastFragments<Real>> fast_;  // RenderPath::fast: the per-fragment stages
 };
 
 template <typename Real>
-Image to_image(const Framebuffer<Real>& fb) {
+Image to_image(RenderTarget<Real>&& fb) {
   Image image(fb.width, fb.height);
-  for (std::size_t i = 0; i < fb.color.size(); ++i)
-    for (int c = 0; c < 4; ++c) image.rgba8[i * 4 + c] = to_unorm8(fb.color[i][c]);
-  image.edge_mask = fb.edge;
-  image.undefined_mask = fb.undefined;
+  if (fb.kept == KeptColor::rgba8)
+    image.rgba8 = std::move(fb.rgba8);
+  else
+    for (std::size_t i = 0; i < fb.color.size(); ++i)
+      for (int c = 0; c < 4; ++c) image.rgba8[i * 4 + c] = to_unorm8(fb.color[i][c]);
+  image.edge_mask = std::move(fb.edge);
+  image.undefined_mask = std::move(fb.undefined);
   return image;
 }
 
+// The fast path keeps the colours converted when only the image is wanted.
 template <typename Real>
-Framebuffer<Real> render_in(const Scene& scene, const RenderOptions& options) {
-  Framebuffer<Real> fb(scene, options.coverage);
+RenderTarget<Real> render_in(const Scene& scene, const RenderOptions& options, bool want_colors) {
+  const KeptColor kept =
+      options.path == RenderPath::fast && !want_colors ? KeptColor::rgba8 : KeptColor::real;
+  RenderTarget<Real> fb(scene, options.coverage, kept);
   for (const Draw& draw : scene.draws) DrawRenderer<Real>(draw, scene, options, fb).run();
   return fb;
 }
 
 template <typename Real>
-std::vector<glm::dvec4> colors_of(const Framebuffer<Real>& fb) {
+std::vector<glm::dvec4> colors_of(const RenderTarget<Real>& fb) {
   std::vector<glm::dvec4> colors(fb.color.size());
   for (std::size_t i = 0; i < fb.color.size(); ++i) colors[i] = glm::dvec4(fb.color[i]);
   return colors;
@@ -271,15 +267,15 @@ std::vector<glm::dvec4> colors_of(const Framebuffer<Real>& fb) {
 Image render(const Scene& scene, const RenderOptions& options) {
   if (scene.width <= 0 || scene.height <= 0) return Image(0, 0);
   return options.precision == Precision::double_precision
-             ? to_image(render_in<double>(scene, options))
-             : to_image(render_in<float>(scene, options));
+             ? to_image(render_in<double>(scene, options, false))
+             : to_image(render_in<float>(scene, options, false));
 }
 
 std::vector<glm::dvec4> render_colors(const Scene& scene, const RenderOptions& options) {
   if (scene.width <= 0 || scene.height <= 0) return {};
   return options.precision == Precision::double_precision
-             ? colors_of(render_in<double>(scene, options))
-             : colors_of(render_in<float>(scene, options));
+             ? colors_of(render_in<double>(scene, options, true))
+             : colors_of(render_in<float>(scene, options, true));
 }
 
 }  // namespace glc

@@ -15,11 +15,18 @@ namespace glc {
 enum class Precision { double_precision, single_precision };  // Real = double or float
 enum class Shading { fixed_function, phong };  // fixed_function: per-vertex lighting + shade_model
 
+// Which implementation of the per-fragment stages runs (docs/fast-reference.md). Both give the
+// same bits for every scene: `straightforward` is the readable one, written stage by stage from
+// the spec (render.cpp); `fast` does the same operations in the same order per pixel on blocks
+// of fragments, with the lighting specialised on the draw's features (fast_fragments.h).
+enum class RenderPath { fast, straightforward };
+
 struct RenderOptions {
   Precision precision = Precision::double_precision;
   Shading shading = Shading::fixed_function;
   CoverageProfile coverage = CoverageProfile::llvmpipe();
   DeliberateMistakes mistakes{};  // none: OpenGL 2.1. Only a grader's diagnosis sets them.
+  RenderPath path = RenderPath::fast;
 };
 
 Image render(const Scene& scene, const RenderOptions& options = {});
