@@ -14,14 +14,19 @@ namespace {
 std::unique_ptr<Backend> make_reference(const BackendRequest& r) {
   return make_reference_backend(r.name, r.coverage);
 }
-std::unique_ptr<Backend> make_osmesa(const BackendRequest&) {
-  return make_osmesa_backend(GalliumDriver::llvmpipe);
+// The submit path a fixed-function row's name carries ("osmesa@vbo"); find() has accepted it.
+SubmitPath submit_path_of(const BackendRequest& r) {
+  const std::optional<SubmitName> n = parse_submit_name(r.name);
+  return n ? n->path : SubmitPath::immediate;
 }
-std::unique_ptr<Backend> make_osmesa_softpipe(const BackendRequest&) {
-  return make_osmesa_backend(GalliumDriver::softpipe);
+std::unique_ptr<Backend> make_osmesa(const BackendRequest& r) {
+  return make_osmesa_backend(GalliumDriver::llvmpipe, submit_path_of(r));
+}
+std::unique_ptr<Backend> make_osmesa_softpipe(const BackendRequest& r) {
+  return make_osmesa_backend(GalliumDriver::softpipe, submit_path_of(r));
 }
 std::unique_ptr<Backend> make_egl(const BackendRequest& r) {
-  return make_egl_backend(r.egl_device);
+  return make_egl_backend(r.egl_device, submit_path_of(r));
 }
 std::unique_ptr<Backend> make_glsl_gouraud(const BackendRequest&) {
   return make_glsl_backend(BuiltinProgram::gouraud);
@@ -70,6 +75,7 @@ const std::vector<CatalogRow> kRows = {
      .kind = K::mesa_fixed_function,
      .isolated = true,
      .gallium_driver = "llvmpipe",
+     .submit_paths = true,
      .capabilities = {"fixed-function"},
      .modelled_by = "reference",
      .default_comparison = D::every_case,
@@ -80,6 +86,7 @@ const std::vector<CatalogRow> kRows = {
      .kind = K::mesa_fixed_function,
      .isolated = true,
      .gallium_driver = "softpipe",
+     .submit_paths = true,
      .capabilities = {"fixed-function"},
      .modelled_by = "reference",
      .modelled_with_softpipe_coverage = true,
@@ -93,6 +100,7 @@ const std::vector<CatalogRow> kRows = {
      .gallium_driver = "llvmpipe",
      .software_egl = true,
      .takes_egl_device = true,
+     .submit_paths = true,
      .capabilities = {"fixed-function"},
      .modelled_by = "reference",
      .default_comparison = D::every_case,
@@ -164,21 +172,44 @@ BackendCatalog::BackendCatalog(std::vector<CatalogRow> rows) : rows_(std::move(r
     }
     names_.emplace_back(row.name);
     if (has(row, kReflection)) vocabulary_.renders_reflection_names.emplace_back(row.name);
+    if (!row.submit_paths) continue;
+    if (row.name.find(kSubmitSeparator) != std::string_view::npos)
+      throw std::logic_error("catalog row " + std::string(row.name) +
+                             " takes submit paths and so may not hold '@'");
+    for (const SubmitPathInfo& info : kSubmitPaths)
+      if (info.path != SubmitPath::immediate)
+        submit_variant_names_.push_back(submit_name({std::string(row.name), info.path}));
   }
   vocabulary_.names = names_;
+  vocabulary_.names.insert(vocabulary_.names.end(), submit_variant_names_.begin(),
+                           submit_variant_names_.end());
   for (const Capability& c : kCapabilities) vocabulary_.capabilities.emplace_back(c.name);
 }
 
 const CatalogRow* BackendCatalog::find(std::string_view name) const {
   for (const CatalogRow& row : rows_)
     if (row.user_shaders ? parse_user_shader_name(name).has_value() : row.name == name) return &row;
+  // NAME@PATH: the row NAME, when it takes submit paths.
+  const std::optional<SubmitName> variant = parse_submit_name(name);
+  if (!variant || variant->path == SubmitPath::immediate) return nullptr;
+  for (const CatalogRow& row : rows_)
+    if (row.submit_paths && row.name == variant->backend) return &row;
   return nullptr;
 }
 
 std::string BackendCatalog::name_list() const {
   std::string list;
   for (const std::string& n : names_) list += (list.empty() ? "" : ", ") + n;
-  return list + ", glsl:VERT,FRAG";
+  list += ", glsl:VERT,FRAG";
+  std::string bases;
+  for (const CatalogRow& row : rows_)
+    if (row.submit_paths) bases += ", " + std::string(row.name) + kSubmitSeparator + "PATH";
+  if (bases.empty()) return list;
+  std::string paths;
+  for (const SubmitPathInfo& info : kSubmitPaths)
+    if (info.path != SubmitPath::immediate)
+      paths += (paths.empty() ? "" : ", ") + std::string(info.name);
+  return list + bases + " (PATH: " + paths + ")";
 }
 
 std::string BackendCatalog::unknown(std::string_view name) const {
@@ -186,6 +217,17 @@ std::string BackendCatalog::unknown(std::string_view name) const {
     return "'" + std::string(name) +
            "' is no shader pair: write glsl:VERTEX_FILE,FRAGMENT_FILE with exactly one comma "
            "(copy shaders whose path holds a comma to one that does not)";
+  if (name.find(kSubmitSeparator) != std::string_view::npos) {
+    if (std::string problem = submit_name_problem(name); !problem.empty()) return problem;
+    const std::string backend(name.substr(0, name.find(kSubmitSeparator)));
+    std::string takers;
+    for (const CatalogRow& row : rows_)
+      if (row.submit_paths) takers += (takers.empty() ? "" : ", ") + std::string(row.name);
+    const bool exists = std::find(names_.begin(), names_.end(), backend) != names_.end();
+    return "'" + std::string(name) + "': " +
+           (exists ? backend + " takes no submit path" : "unknown backend '" + backend + "'") +
+           " (the backends that do: " + (takers.empty() ? "none" : takers) + ")";
+  }
   return "unknown backend '" + std::string(name) + "' (known: " + name_list() + ")";
 }
 

@@ -59,6 +59,9 @@ struct CatalogRow {
   std::string_view gallium_driver{};  // "llvmpipe", "softpipe"; empty for the reference
   bool software_egl = false;          // also LIBGL_ALWAYS_SOFTWARE=1 (EGL's default device)
   bool takes_egl_device = false;      // `render --egl-device N` applies
+  // Also named NAME@PATH for every submit path but immediate, the plain name's
+  // (scene/backend_names.h kSubmitPaths): the factory reads the path from the name.
+  bool submit_paths = false;
   std::vector<std::string_view> capabilities{};  // of kCapabilities, what a case may require
   std::string_view modelled_by{};                // the reference variant it is compared with
   bool modelled_with_softpipe_coverage = false;  // that reference uses softpipe's coverage
@@ -84,9 +87,14 @@ class BackendCatalog {
   // An exact name, or the user row for a well-formed glsl:VERT,FRAG; nullptr when unknown.
   const CatalogRow* find(std::string_view name) const;
   const std::vector<std::string>& names() const { return names_; }  // fixed names, report order
-  std::string name_list() const;  // "reference, ..., glsl:VERT,FRAG", for messages
+  // Every NAME@PATH of the rows that take submit paths, in row order, then kSubmitPaths order.
+  const std::vector<std::string>& submit_variant_names() const { return submit_variant_names_; }
+  // "reference, ..., glsl:VERT,FRAG, osmesa@PATH, ... (PATH: arrays, vbo or display_list)",
+  // for messages
+  std::string name_list() const;
   // Why `name` is no backend of this catalog, for every command's message: the names it knows,
-  // or, for a glsl: name that is no shader pair, the one-comma rule.
+  // or, for a glsl: name that is no shader pair, the one-comma rule, or, for NAME@PATH, what is
+  // wrong with the path or that NAME takes none.
   std::string unknown(std::string_view name) const;
   const BackendVocabulary& vocabulary() const { return vocabulary_; }  // for the case loader
   std::unique_ptr<Backend> make(const BackendRequest& request) const;  // nullptr when unknown
@@ -102,6 +110,7 @@ class BackendCatalog {
  private:
   std::vector<CatalogRow> rows_;
   std::vector<std::string> names_;
+  std::vector<std::string> submit_variant_names_;
   BackendVocabulary vocabulary_;
 };
 
@@ -113,6 +122,9 @@ inline const CatalogRow* find_backend(std::string_view name) {
 }
 inline const std::vector<std::string>& known_backend_names() {
   return builtin_backends().names();
+}
+inline const std::vector<std::string>& submit_variant_names() {
+  return builtin_backends().submit_variant_names();
 }
 inline std::string known_backend_list() {
   return builtin_backends().name_list();

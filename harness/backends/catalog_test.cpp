@@ -4,6 +4,8 @@
 // harness/isolation/isolated_render_test.cpp.
 #include "harness/backends/catalog.h"
 
+#include <algorithm>
+
 #include <catch2/catch.hpp>
 
 namespace glc {
@@ -16,7 +18,8 @@ TEST_CASE("the built-in catalog lists the names of docs/case-format.md in report
         std::vector<std::string>{"reference", "reference-phong", "reference-float",
                                  "reference-phong-float", "osmesa", "osmesa-softpipe", "egl",
                                  "glsl-gouraud", "glsl-phong", "glsl-phong-builtins"});
-  CHECK(known_backend_list().ends_with("glsl-phong, glsl-phong-builtins, glsl:VERT,FRAG"));
+  CHECK(known_backend_list().find("glsl-phong, glsl-phong-builtins, glsl:VERT,FRAG") !=
+        std::string::npos);
   for (const std::string& name : known_backend_names()) {
     INFO(name);
     REQUIRE(find_backend(name));
@@ -76,11 +79,65 @@ TEST_CASE("only the reference and users' shaders render the reflection specular 
             .starts_with("'glsl:Smith, Jo/a.vert,Smith, Jo/a.frag' is no shader pair: write "
                          "glsl:VERTEX_FILE,FRAGMENT_FILE with exactly one comma"));
   const BackendVocabulary& v = backend_vocabulary();
-  CHECK(v.names == known_backend_names());
+  CHECK(std::equal(known_backend_names().begin(), known_backend_names().end(), v.names.begin()));
   CHECK(v.renders_reflection("reference-float"));
   CHECK_FALSE(v.renders_reflection("glsl-phong"));
   CHECK_FALSE(v.renders_reflection("glsl-phong-builtins"));
   CHECK(v.renders_reflection("glsl:a,b"));
+}
+
+TEST_CASE("the fixed-function GL backends take a submit path as NAME@PATH") {
+  CHECK(submit_variant_names() ==
+        std::vector<std::string>{"osmesa@arrays", "osmesa@vbo", "osmesa@display_list",
+                                 "osmesa-softpipe@arrays", "osmesa-softpipe@vbo",
+                                 "osmesa-softpipe@display_list", "egl@arrays", "egl@vbo",
+                                 "egl@display_list"});
+  // The fixed names are as before; the case loader's vocabulary knows the variants too.
+  CHECK(known_backend_names().size() == 10);
+  std::vector<std::string> all = known_backend_names();
+  all.insert(all.end(), submit_variant_names().begin(), submit_variant_names().end());
+  CHECK(backend_vocabulary().names == all);
+  for (const std::string& name : submit_variant_names()) {
+    INFO(name);
+    const CatalogRow* row = find_backend(name);
+    REQUIRE(row);
+    CHECK(row->name == name.substr(0, name.find('@')));
+    CHECK(row->kind == BackendKind::mesa_fixed_function);
+    CHECK(make_backend(name)->name() == name);
+    CHECK(backend_vocabulary().knows(name));
+    CHECK_FALSE(backend_vocabulary().renders_reflection(name));
+    CHECK(cannot_render(name, true) == name + " " + kReflectionNotSupported);
+    CHECK_FALSE(cannot_render(name, false, {"fixed-function"}));
+  }
+  // A variant is judged against the reference that judges its plain name.
+  CHECK(modelling_reference("osmesa-softpipe@vbo").backend == "reference");
+  CHECK(modelling_reference("osmesa-softpipe@vbo").softpipe_coverage);
+  CHECK_FALSE(modelling_reference("egl@display_list").softpipe_coverage);
+  CHECK(known_backend_list().ends_with(
+      "glsl-phong-builtins, glsl:VERT,FRAG, osmesa@PATH, osmesa-softpipe@PATH, egl@PATH (PATH: "
+      "arrays, vbo, display_list)"));
+}
+
+TEST_CASE("a bad submit path or a backend that takes none is refused with the reason") {
+  for (const char* bad : {"osmesa@immediate", "osmesa@strips", "glsl-phong@vbo", "reference@arrays",
+                          "nosuch@vbo", "osmesa@vbo@vbo", "@vbo"}) {
+    INFO(bad);
+    CHECK_FALSE(find_backend(bad));
+    CHECK_FALSE(make_backend(bad));
+    CHECK_FALSE(backend_vocabulary().knows(bad));
+  }
+  CHECK(unknown_backend("osmesa@immediate") ==
+        "'osmesa@immediate': immediate mode is the plain name 'osmesa'");
+  CHECK(unknown_backend("osmesa@strips") ==
+        "'osmesa@strips': unknown submit path 'strips' (known: arrays, vbo, display_list; the "
+        "plain name 'osmesa' is immediate mode)");
+  CHECK(unknown_backend("glsl-phong@vbo") ==
+        "'glsl-phong@vbo': glsl-phong takes no submit path (the backends that do: osmesa, "
+        "osmesa-softpipe, egl)");
+  CHECK(unknown_backend("nosuch@vbo") ==
+        "'nosuch@vbo': unknown backend 'nosuch' (the backends that do: osmesa, osmesa-softpipe, "
+        "egl)");
+  CHECK(cannot_render("glsl-phong@vbo", false) == unknown_backend("glsl-phong@vbo"));
 }
 
 // A toy backend: every pixel the clear colour. Its implementation and its row are all it takes.
@@ -113,7 +170,8 @@ TEST_CASE("adding a backend is one catalog row plus its implementation") {
   const BackendCatalog catalog(rows);
   REQUIRE(catalog.find("toy-clear"));
   CHECK(catalog.names().back() == "toy-clear");
-  CHECK(catalog.name_list().ends_with("glsl-phong-builtins, toy-clear, glsl:VERT,FRAG"));
+  CHECK(catalog.name_list().find("glsl-phong-builtins, toy-clear, glsl:VERT,FRAG") !=
+        std::string::npos);
   CHECK(catalog.vocabulary().knows("toy-clear"));
   CHECK_FALSE(catalog.vocabulary().renders_reflection("toy-clear"));
   CHECK(catalog.cannot_render("toy-clear", true).has_value());

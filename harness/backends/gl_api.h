@@ -12,7 +12,8 @@
 namespace glc {
 
 // One table: the legacy GL 1.x calls the replay makes, the framebuffer-object calls it renders
-// through, and the GL 2.0 shader calls of the GLSL backends.
+// through, the GL 2.0 shader calls of the GLSL backends, and the vertex-array, buffer-object
+// (GL 1.5) and display-list calls of the submit paths (gl_submit.h).
 // clang-format off
 #define GLC_GL_FUNCTIONS(X)                                                         \
   X(glGetError) X(glGetString) X(glEnable)                                          \
@@ -32,7 +33,13 @@ namespace glc {
   X(glGetShaderiv) X(glGetShaderInfoLog) X(glDeleteShader)                          \
   X(glCreateProgram) X(glAttachShader) X(glLinkProgram)                             \
   X(glGetProgramiv) X(glGetProgramInfoLog) X(glUseProgram)                          \
-  X(glDeleteProgram) X(glGetUniformLocation) X(glUniform1i)
+  X(glDeleteProgram) X(glGetUniformLocation) X(glUniform1i)                         \
+  X(glEnableClientState) X(glDisableClientState) X(glVertexPointer)                 \
+  X(glNormalPointer) X(glColorPointer) X(glDrawArrays)                              \
+  X(glDrawElements) X(glGenBuffers) X(glBindBuffer)                                 \
+  X(glBufferData) X(glDeleteBuffers) X(glGenLists)                                  \
+  X(glNewList) X(glEndList) X(glCallList)                                           \
+  X(glDeleteLists)
 // clang-format on
 
 struct GlApi {

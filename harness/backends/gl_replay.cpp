@@ -7,42 +7,10 @@
 
 #include "harness/backends/framebuffer.h"
 #include "harness/backends/gl_state_replay.h"
+#include "harness/backends/gl_submit.h"
 
 namespace glc {
 namespace {
-
-GLenum gl_primitive(Primitive p) {
-  switch (p) {
-    case Primitive::triangles:
-      return GL_TRIANGLES;
-    case Primitive::triangle_strip:
-      return GL_TRIANGLE_STRIP;
-    case Primitive::triangle_fan:
-      return GL_TRIANGLE_FAN;
-    case Primitive::quads:
-      return GL_QUADS;
-    case Primitive::quad_strip:
-      return GL_QUAD_STRIP;
-    case Primitive::polygon:
-      return GL_POLYGON;
-  }
-  return GL_TRIANGLES;
-}
-
-void send_vertices(const GlApi& gl, const Draw& draw) {
-  gl.glBegin(gl_primitive(draw.primitive));
-  for (const Vertex& v : draw.vertices) {
-    // glColor before glVertex: with GL_COLOR_MATERIAL the colour updates the material the
-    // vertex is lit with (spec 2.14.3).
-    gl.glColor4f(static_cast<float>(v.color.r), static_cast<float>(v.color.g),
-                 static_cast<float>(v.color.b), static_cast<float>(v.color.a));
-    gl.glNormal3f(static_cast<float>(v.normal.x), static_cast<float>(v.normal.y),
-                  static_cast<float>(v.normal.z));
-    gl.glVertex4f(static_cast<float>(v.position.x), static_cast<float>(v.position.y),
-                  static_cast<float>(v.position.z), static_cast<float>(v.position.w));
-  }
-  gl.glEnd();
-}
 
 void clear(const GlApi& gl, const Scene& scene) {
   gl.glDisable(GL_DITHER);  // dithering is allowed by spec 4.1.9 and would add noise
@@ -54,15 +22,61 @@ void clear(const GlApi& gl, const Scene& scene) {
   gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 }
 
+const char* submit_calls(SubmitPath submit) {
+  switch (submit) {
+    case SubmitPath::arrays:
+      return "glDrawArrays";
+    case SubmitPath::vbo:
+      return "glBufferData/glDrawElements";
+    case SubmitPath::immediate:
+    case SubmitPath::display_list:
+      break;
+  }
+  return "glBegin/glEnd";
+}
+
+// Spec 5.4: the draw's state calls and its glBegin/glEnd compiled into one display list
+// (GL_COMPILE, so nothing runs yet), then executed by glCallList. Errors raised while compiling
+// are named as such; glGetError itself is never compiled (spec 5.4).
+std::optional<RenderFailure> replay_draw_as_list(const GlApi& gl, const Draw& draw,
+                                                 const std::string& label,
+                                                 const BeforeDraw& before_draw) {
+  const GLuint list = gl.glGenLists(1);
+  if (list == 0)
+    return check_gl_error(gl, label + " glGenLists")
+        .value_or(RenderFailure{RenderFailure::Kind::gl_error, label + " glGenLists gave 0"});
+  gl.glNewList(list, GL_COMPILE);
+  std::optional<RenderFailure> f = replay_draw_state(gl, draw);
+  if (!f) {
+    send_vertices(gl, draw, SubmitPath::immediate);
+    f = check_gl_error(gl, label + " glNewList compiling glBegin/glEnd");
+  }
+  gl.glEndList();
+  if (!f) f = check_gl_error(gl, label + " glEndList");
+  if (!f && before_draw) before_draw(gl, draw);
+  if (!f) f = check_gl_error(gl, label + " set-up");
+  if (!f) {
+    gl.glCallList(list);
+    f = check_gl_error(gl, label + " glCallList");
+  }
+  gl.glDeleteLists(list, 1);
+  return f;
+}
+
 std::optional<RenderFailure> replay_draws(const GlApi& gl, const Scene& scene,
-                                          const BeforeDraw& before_draw) {
+                                          const BeforeDraw& before_draw, SubmitPath submit) {
   for (std::size_t i = 0; i < scene.draws.size(); ++i) {
     const Draw& draw = scene.draws[i];
+    const std::string label = "draw " + std::to_string(i);
+    if (submit == SubmitPath::display_list) {
+      if (auto f = replay_draw_as_list(gl, draw, label, before_draw)) return f;
+      continue;
+    }
     if (auto f = replay_draw_state(gl, draw)) return f;
     if (before_draw) before_draw(gl, draw);
-    if (auto f = check_gl_error(gl, "draw " + std::to_string(i) + " set-up")) return f;
-    send_vertices(gl, draw);
-    if (auto f = check_gl_error(gl, "draw " + std::to_string(i) + " glBegin/glEnd")) return f;
+    if (auto f = check_gl_error(gl, label + " set-up")) return f;
+    send_vertices(gl, draw, submit);
+    if (auto f = check_gl_error(gl, label + " " + submit_calls(submit))) return f;
   }
   return std::nullopt;
 }
@@ -77,7 +91,7 @@ std::optional<RenderFailure> replay_draw_state(const GlApi& gl, const Draw& draw
 }
 
 RenderResult replay_scene(const GlContext& context, const Scene& scene,
-                          const BeforeDraw& before_draw) {
+                          const BeforeDraw& before_draw, SubmitPath submit) {
   const GlApi& gl = context.gl();
   RenderResult result;
   result.renderer = context.renderer();
@@ -90,7 +104,7 @@ RenderResult replay_scene(const GlContext& context, const Scene& scene,
   }
   clear(gl, scene);
   result.failure = check_gl_error(gl, "framebuffer set-up and glClear");
-  if (!result.failure) result.failure = replay_draws(gl, scene, before_draw);
+  if (!result.failure) result.failure = replay_draws(gl, scene, before_draw, submit);
   if (result.failure) return result;
   Image image = fbo.read();
   result.failure = check_gl_error(gl, "glReadPixels");

@@ -7,6 +7,7 @@
 
 #include "harness/backends/backend.h"
 #include "harness/backends/gl_context.h"
+#include "scene/backend_names.h"
 #include "scene/scene.h"
 
 namespace glc {
@@ -15,10 +16,13 @@ namespace glc {
 // backends set their program's uniforms here.
 using BeforeDraw = std::function<void(const GlApi& gl, const Draw& draw)>;
 
-// Renders with whatever program is current (0: fixed function). Fills renderer, version and
-// the seconds the replay and read-back took.
+// Renders with whatever program is current (0: fixed function), each draw's geometry sent the
+// way `submit` says (gl_submit.h; with display_list each draw's state and geometry are compiled
+// into a list, and before_draw runs after glEndList, before glCallList). Fills renderer,
+// version and the seconds the replay and read-back took.
 RenderResult replay_scene(const GlContext& context, const Scene& scene,
-                          const BeforeDraw& before_draw = {});
+                          const BeforeDraw& before_draw = {},
+                          SubmitPath submit = SubmitPath::immediate);
 
 // What the replay sends before a draw's vertices: its fixed-function state (replay_state), then
 // its projection and modelview, leaving the modelview matrix mode current. The built-in state

@@ -10,14 +10,18 @@
 #include "harness/backends/backend.h"
 #include "harness/backends/builtin_shaders.h"
 #include "harness/backends/osmesa_context.h"
+#include "scene/backend_names.h"
 
 namespace glc {
 
-// osmesa (llvmpipe) and osmesa-softpipe: fixed function through OSMesa.
-std::unique_ptr<Backend> make_osmesa_backend(GalliumDriver driver);
+// osmesa (llvmpipe) and osmesa-softpipe: fixed function through OSMesa, the geometry sent the
+// way `submit` says (named osmesa@vbo and so on, scene/backend_names.h).
+std::unique_ptr<Backend> make_osmesa_backend(GalliumDriver driver,
+                                             SubmitPath submit = SubmitPath::immediate);
 
 // egl: fixed function through EGL without a surface; device as in egl_context.h.
-std::unique_ptr<Backend> make_egl_backend(std::optional<int> device = std::nullopt);
+std::unique_ptr<Backend> make_egl_backend(std::optional<int> device = std::nullopt,
+                                          SubmitPath submit = SubmitPath::immediate);
 
 // glsl-gouraud, glsl-phong, glsl-phong-builtins: harness/shaders/ on OSMesa llvmpipe.
 std::unique_ptr<Backend> make_glsl_backend(BuiltinProgram program);
