@@ -195,10 +195,19 @@ void FastFragments<Real>::shade_phong(const FastTriangle<Real>& t,
   interpolate(kEyeNormal, l.nx);
   interpolate(kEyeNormal + 1, l.ny);
   interpolate(kEyeNormal + 2, l.nz);
-  interpolate(kCurrentColor, l.cr);
-  interpolate(kCurrentColor + 1, l.cg);
-  interpolate(kCurrentColor + 2, l.cb);
-  interpolate(kCurrentColor + 3, l.ca);
+  if (draw_.flat_current_color) {
+    for (int j = 0; j < kLanes; ++j) {
+      l.cr[j] = t.current_color.r;
+      l.cg[j] = t.current_color.g;
+      l.cb[j] = t.current_color.b;
+      l.ca[j] = t.current_color.a;
+    }
+  } else {
+    interpolate(kCurrentColor, l.cr);
+    interpolate(kCurrentColor + 1, l.cg);
+    interpolate(kCurrentColor + 2, l.cb);
+    interpolate(kCurrentColor + 3, l.ca);
+  }
   const std::uint8_t undefined = a.undefined || b.undefined || c.undefined ? 1 : 0;
   Lanes<Real> squared, length;
   for (int j = 0; j < kLanes; ++j)

@@ -30,6 +30,9 @@ struct FastDraw {
   CoverageProfile::DepthRounding depth_rounding = CoverageProfile::DepthRounding::nearest_even;
   const DrawSetup<Real>* setup = nullptr;         // phong: the lighting equation's per-draw data
   bool unnormalized_interpolated_normal = false;  // the deliberate mistake of that name
+  // phong under shade_model flat: the current colour is the polygon's (FastTriangle), not
+  // interpolated (spec 2.14.7; render.cpp's DrawRenderer::flat_current_color_).
+  bool flat_current_color = false;
 };
 
 // One triangle of a clipped polygon and what the polygon gives all its fragments.
@@ -39,6 +42,7 @@ struct FastTriangle {
   bool back_colors = false;  // two-sided lighting on a back-facing polygon (spec 2.14.1)
   RVec4<Real> flat_color{Real(0)};
   bool flat_undefined = false;
+  RVec4<Real> current_color{Real(0)};  // FastDraw::flat_current_color: the provoking vertex's
 };
 
 template <typename Real>

@@ -58,6 +58,7 @@ struct WindowPolygon {
   bool back_colors = false;         // two-sided lighting and back-facing: use the back colours
   RVec4<Real> flat_color{Real(0)};  // colour sum of the provoking vertex (spec 2.14.7)
   bool flat_undefined = false;
+  RVec4<Real> current_color{Real(0)};  // flat_current_color_: the provoking vertex's
 };
 
 template <typename Real>
@@ -71,12 +72,14 @@ class DrawRenderer {
         setup_(make_draw_setup<Real>(draw, options.mistakes)),
         viewport_{scene.width, scene.height, scene.depth_range_near, scene.depth_range_far},
         phong_(options.shading == Shading::phong && draw.state.enable.lighting),
-        flat_(!phong_ && draw.state.shade_model == ShadeModel::flat) {
+        flat_(!phong_ && draw.state.shade_model == ShadeModel::flat),
+        flat_current_color_(phong_ && draw.state.shade_model == ShadeModel::flat) {
     if (options.path == RenderPath::fast)
-      fast_.emplace(FastDraw<Real>{flat_, phong_, draw.state.enable.depth_test,
-                                   options.coverage.depth_rounding, &setup_,
-                                   options.mistakes.unnormalized_interpolated_normal},
-                    fb_);
+      fast_.emplace(
+          FastDraw<Real>{flat_, phong_, draw.state.enable.depth_test,
+                         options.coverage.depth_rounding, &setup_,
+                         options.mistakes.unnormalized_interpolated_normal, flat_current_color_},
+          fb_);
   }
 
   void run() {
@@ -124,6 +127,8 @@ class DrawRenderer {
   void draw(const AssembledTriangle& t) {
     std::vector<ClipVertex<Real>> polygon;
     for (int i : t.vertices) polygon.push_back(clip_vertex(i));
+    if (flat_current_color_)  // so the edge mask sees the colour each polygon is lit with
+      for (ClipVertex<Real>& c : polygon) write4(c.varyings, current_color, provoking_color(t));
     polygon = clip_polygon(polygon);
     if (polygon.empty()) return;
     WindowPolygon<Real> w;
@@ -138,9 +143,15 @@ class DrawRenderer {
       w.flat_color = shade_per_vertex(p.varyings, w.back_colors);
       w.flat_undefined = p.undefined;
     }
+    w.current_color = provoking_color(t);
     // The clipped polygon is drawn as a fan around its first vertex, as Mesa's clipper emits it.
     for (std::size_t i = 1; i + 1 < w.vertices.size(); ++i)
       rasterize({&w.vertices[0], &w.vertices[i], &w.vertices[i + 1]}, w);
+  }
+
+  // The current colour phong.vert carries in gl_FrontColor, at the provoking vertex.
+  const RVec4<Real>& provoking_color(const AssembledTriangle& t) const {
+    return eye_[t.provoking].color;
   }
 
   static RVec4<Real> shade_per_vertex(const std::array<Real, kMaxVaryings>& v, bool back) {
@@ -159,7 +170,7 @@ class DrawRenderer {
         &tri[0]->varyings, &tri[1]->varyings, &tri[2]->varyings};
     edges_.add_triangle(grid, varyings, w.front, w.flat_color);
     if (fast_) {
-      fast_->draw({tri, w.back_colors, w.flat_color, w.flat_undefined}, coverage);
+      fast_->draw({tri, w.back_colors, w.flat_color, w.flat_undefined, w.current_color}, coverage);
       return;
     }
     rasterize_triangle(coverage, fb_.width, fb_.height,
@@ -196,13 +207,14 @@ class DrawRenderer {
     for (int i = 0; i < kMaxVaryings; ++i)
       v[i] = k[0] * tri[0]->varyings[i] + k[1] * tri[1]->varyings[i] + k[2] * tri[2]->varyings[i];
     if (!phong_) return shade_per_vertex(v, w.back_colors);
-    return shade_phong(v, w.back_colors, undefined);
+    return shade_phong(v, flat_current_color_ ? w.current_color : read4(v, current_color),
+                       w.back_colors, undefined);
   }
 
   // Phong shading: the interpolated normal renormalized, and the same lighting code as per
-  // vertex run at the fragment's interpolated eye position.
-  RVec4<Real> shade_phong(const std::array<Real, kMaxVaryings>& v, bool back,
-                          bool& undefined) const {
+  // vertex run at the fragment's interpolated eye position, with `color` as the current colour.
+  RVec4<Real> shade_phong(const std::array<Real, kMaxVaryings>& v, const RVec4<Real>& color,
+                          bool back, bool& undefined) const {
     RVec3<Real> n(v[eye_normal], v[eye_normal + 1], v[eye_normal + 2]);
     const Real length = glm::length(n);
     if (options_.mistakes.unnormalized_interpolated_normal)
@@ -211,7 +223,7 @@ class DrawRenderer {
       n /= length;
     else
       undefined = true;  // a zero normal has no direction; lit as the zero normal
-    const LitColors<Real> l = light(setup_, read4(v, eye_position), n, read4(v, current_color));
+    const LitColors<Real> l = light(setup_, read4(v, eye_position), n, color);
     undefined = undefined || l.undefined;
     return back ? color_sum(clamped(l.back_primary), clamped(l.back_secondary))
                 : color_sum(clamped(l.front_primary), clamped(l.front_secondary));
@@ -226,6 +238,11 @@ class DrawRenderer {
   // lighting there is nothing to light, and the draw is shaded as fixed function.
   bool phong_;
   bool flat_;  // shade_model flat under fixed-function shading (spec 2.14.7)
+  // Phong under shade_model flat. Spec 2.14.7 flat-shades the colour varyings a vertex shader
+  // writes (gl_FrontColor and the others), and a per-fragment shader carries the current
+  // colour, which colour material reads, in gl_FrontColor: so each polygon is lit with its
+  // provoking vertex's current colour, while normal and eye position stay interpolated.
+  bool flat_current_color_;
   std::vector<EyeVertex<Real>> eye_;
   std::vector<LitColors<Real>> lit_;
   DrawEdges<Real> edges_{flat_};

@@ -96,6 +96,7 @@ expect:
       why: "(-0.323, -0.484), between the triangles (x <= -0.37) and the strip (x >= -0.28): clear"
     - at: [10, 48]
       rgb: [102, 131, 163]
+      shading: vertex  # lit once at v3; per-fragment lighting interpolates the normal
       why: >-
         (-0.781, 0.516) in the first flat quad, coloured by its provoking vertex v3 (spec 2.14.7): c
         = (0.5, 0.638, 0.8), n = (-0.6, 0.4, 1)/1.233, VP = (1, 1, 2)/2.449, n.VP = 0.596, n.h =

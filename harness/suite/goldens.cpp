@@ -30,7 +30,9 @@ std::vector<GoldenTarget> golden_targets(const LoadedCase& loaded, const std::st
   const std::filesystem::path base = std::filesystem::path(dir) / loaded.name;
   std::vector<GoldenTarget> out = {{loaded.name, "reference", base.string() + ".png"}};
   const Features f = loaded.scene.features();
-  if (f.lighting && !f.flat)
+  // Per-fragment lighting also lights a flat-shaded draw per fragment, with its colour varyings
+  // flat (reference_impl/render.cpp), so a flat case has a golden of its own for it too.
+  if (f.lighting)
     out.push_back({loaded.name, "reference-phong", base.string() + ".phong.png"});
   return out;
 }

@@ -1,8 +1,8 @@
 // Goldens (docs/architecture.md "Goldens"): the reference's images of every case, kept under
 // goldens/ and compared exactly. goldens/<case>.png comes from `reference`;
-// goldens/<case>.phong.png from `reference-phong` where the case is lit and smooth-shaded (Phong
-// shading has nothing to add to an unlit or flat case). No GL is involved, so the check runs where
-// Mesa is absent.
+// goldens/<case>.phong.png from `reference-phong` where the case is lit (per-fragment shading has
+// nothing to add to an unlit case; a flat-shaded one is lit per fragment too, its colour varyings
+// flat). No GL is involved, so the check runs where Mesa is absent.
 #pragma once
 
 #include <string>
