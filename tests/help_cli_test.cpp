@@ -29,8 +29,9 @@ std::set<std::string> listed_commands() {
 TEST_CASE("glconform --help lists every subcommand") {
   const glc::test::CommandResult top = run_glconform("--help");
   CHECK(top.exit_code == 0);
-  CHECK(listed_commands() == std::set<std::string>{"bench", "coverage", "diff", "goldens", "grade",
-                                                   "merge", "render", "run", "view"});
+  CHECK(listed_commands() == std::set<std::string>{"bench", "coverage", "diff", "explore",
+                                                   "goldens", "grade", "merge", "render", "run",
+                                                   "view"});
 }
 
 TEST_CASE("every subcommand answers --help and -h with usage, options and exit codes") {

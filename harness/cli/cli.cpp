@@ -53,6 +53,11 @@ constexpr Command kCommands[] = {
      "coverage [PATHS...] [--out DIR]\n      which GL parameter, mode and boundary value each case "
      "reaches; exit 0 all reached, 1 a row not reached, 2 bad input",
      &kCoverageHelp},
+    {"explore", cmd_explore,
+     "explore [--budget 10m] [--seed S] [--out DIR] [-j N] [--backends A,B] [--scenes N]\n"
+     "      random scenes on every compared pair; each disagreement minimized to a case in "
+     "DIR/findings/",
+     &kExploreHelp},
     {"view", cmd_view,
      "view CASE [--backend B] [--diff] [--frames N] [--screenshot OUT.png]\n      interactive "
      "window, reloads the case on save; keys 1-9 and 0 backend, D diff, Esc quit",

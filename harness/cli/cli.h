@@ -20,6 +20,7 @@ int cmd_goldens(const Args& args);
 int cmd_grade(const Args& args);
 int cmd_bench(const Args& args);
 int cmd_coverage(const Args& args);
+int cmd_explore(const Args& args);
 int cmd_view(const Args& args);
 
 }  // namespace glc

@@ -189,6 +189,38 @@ exit: 0 every row is reached; 1 a row is not reached; 2 bad input (options or a 
       written; 4 coverage.md or coverage.json could not be written
 )";
 
+const char* const kExploreHelp = R"(usage: glconform explore [options]
+
+Generates random scenes over the state space of the case format (every glLight parameter on all
+eight lights, glMaterial per face, the light model, colour material in every mode and face, the
+enables, shading, facing, primitives, meshes, transforms and projections, mixing uniform values
+with the spec's boundary values), renders each on the reference and on every pair `run`
+compares, with the comparer's rules, and runs the built-in state probe where a GLSL backend is
+compared. Each disagreement is minimized (draws, lights, vertices and state keys dropped,
+numbers rounded, the image shrunk, the same pair still failing) and grouped by signature: the
+pair and the state keys the minimizer could not remove. Findings that are a deviation recorded
+in the suite (expect.known_deviations) are counted apart. See docs/explore.md.
+
+options:
+  --budget T         how long new scenes start: 90s, 10m, 1h (default: 10m)
+  --seed S           the run's seed, a whole number; the same seed gives the same scenes
+                     (default: 1)
+  --out DIR          DIR/findings/*.yaml, DIR/images/, DIR/report.md (default: explore)
+  -j N, --jobs N     scenes judged at once (default: 1)
+  --backends A,B     only these actual sides (default: every backend `run` compares by default)
+  --scenes N         stop after N scenes (default: no limit but the budget)
+  --first-scene I    start at scene I of the seed's sequence, to repeat one scene of a run
+                     (default: 0)
+  --known DIR|none   cases whose recorded deviations are recognised (default: cases)
+  --minimize-per-group N  hits of one pair and feature set minimized before the rest are
+                     counted unminimized (default: 2)
+  --minimize-tests N  the most candidate cases one minimization tries (default: 400)
+  -h, --help         this text
+
+exit: 0 no new finding (none, or recorded deviations only); 1 a new finding, or a generated
+      scene the loader refused; 2 bad input, nothing written; 4 the report could not be written
+)";
+
 const char* const kViewHelp = R"(usage: glconform view CASE [options]
 
 Opens a window showing the case as a backend renders it, 1:1, and reloads the case whenever its

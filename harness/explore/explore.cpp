@@ -1,0 +1,247 @@
+#include "harness/explore/explore.h"
+
+#include <unistd.h>
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "harness/explore/generator.h"
+#include "harness/explore/geometry_rules.h"
+#include "harness/explore/known_deviations.h"
+#include "harness/explore/rng.h"
+#include "harness/explore/scene_file.h"
+
+namespace glc {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// What groups hits before minimizing: the pair, the kind and the scene's feature bits.
+std::string group_key(const Disagreement& d, const Scene& scene) {
+  const Features f = scene.features();
+  std::string key = d.pair.label() + "|" + d.kind + "|";
+  for (const bool b :
+       {f.lighting, f.local_viewer, f.two_side, f.separate_specular, f.color_material, f.normalize,
+        f.rescale_normal, f.flat, f.cull_face, f.depth_test, f.spot_lights != 0,
+        f.positional_lights != 0, f.attenuated_lights != 0})
+    key += b ? '1' : '0';
+  return key;
+}
+
+class Exploration {
+ public:
+  Exploration(const ExploreOptions& options, Oracle& oracle, std::FILE* progress)
+      : options_(options),
+        oracle_(oracle),
+        progress_(progress),
+        start_(Clock::now()),
+        known_(options.known_cases, options.out_dir + "/work/known") {
+    backends_ = options.backends.empty() ? default_explore_backends() : options.backends;
+  }
+
+  ExploreResult run() {
+    std::vector<std::thread> threads;
+    const int jobs = std::max(1, options_.jobs);
+    for (int t = 0; t < jobs; ++t) threads.emplace_back([this, t] { work(t); });
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      const bool tty = progress_ && isatty(fileno(progress_));
+      auto last_line = Clock::now();
+      while (running_ > 0) {
+        done_.wait_for(lock, std::chrono::seconds(1));
+        if (!progress_) continue;
+        if (tty) {
+          std::fprintf(progress_, "\r%s", line().c_str());
+          std::fflush(progress_);
+        } else if (Clock::now() - last_line > std::chrono::seconds(15)) {
+          std::fprintf(progress_, "%s\n", line().c_str());
+          last_line = Clock::now();
+        }
+      }
+      if (progress_) std::fprintf(progress_, tty ? "\r%s\n" : "%s\n", line().c_str());
+    }
+    for (std::thread& t : threads) t.join();
+    result_.stats.seconds = elapsed();
+    result_.stats.coverage_total = coverage_items().size();
+    result_.stats.coverage_reached = coverage_.size();
+    for (const std::string& item : coverage_items())
+      if (!coverage_.count(item)) result_.stats.coverage_missing.push_back(item);
+    return std::move(result_);
+  }
+
+ private:
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+  double remaining() const { return options_.budget_seconds - elapsed(); }
+
+  // Called with mutex_ held.
+  std::string line() const {
+    const ExploreStats& s = result_.stats;
+    const double t = std::max(elapsed(), 1e-3);
+    long known = 0;
+    for (const Finding& f : result_.findings) known += f.known.empty() ? 0 : 1;
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "explore %.0fs: %ld scenes (%.2f/s), %ld comparisons (%.1f/s), %ld hits, %zu "
+                  "findings (%ld known), coverage %zu/%zu",
+                  t, s.scenes, s.scenes / t, s.comparisons, s.comparisons / t, s.hits,
+                  result_.findings.size() - known, known, coverage_.size(),
+                  coverage_items().size());
+    return buf;
+  }
+
+  void work(int thread) {
+    const std::string scratch = options_.out_dir + "/work/t" + std::to_string(thread);
+    for (;;) {
+      std::uint64_t index = 0;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (remaining() <= 0 ||
+            (options_.max_scenes > 0 &&
+             next_ >= options_.first_scene + static_cast<std::uint64_t>(options_.max_scenes)))
+          break;
+        index = next_++;
+      }
+      scene(index, scratch);
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    --running_;
+    done_.notify_all();
+  }
+
+  void scene(std::uint64_t index, const std::string& scratch) {
+    const std::uint64_t seed = scene_seed(options_.seed, index);
+    GeneratedScene generated = generate_scene(seed);
+    LoadedCase loaded;
+    try {
+      loaded = write_and_load(generated.doc, scratch + "/scene.yaml");
+    } catch (const std::exception& e) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      ++result_.stats.scenes;
+      if (result_.stats.invalid_scenes++ == 0)
+        result_.stats.first_invalid = "scene " + std::to_string(index) + ": " + e.what();
+      return;
+    }
+    if (!open_polygon_reason(loaded.scene).empty()) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      ++result_.stats.scenes;
+      ++result_.stats.open_scenes;
+      return;
+    }
+    const std::vector<CheckPair> pairs = plan_check_pairs(loaded, backends_);
+    const std::vector<std::optional<Disagreement>> verdicts = oracle_.judge(loaded, pairs);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      ++result_.stats.scenes;
+      result_.stats.comparisons += static_cast<long>(pairs.size());
+      coverage_.insert(generated.coverage.begin(), generated.coverage.end());
+    }
+    for (const std::optional<Disagreement>& d : verdicts)
+      if (d) hit(generated.doc, loaded, *d, index, seed, scratch);
+  }
+
+  void hit(const CaseNode& doc, const LoadedCase& loaded, const Disagreement& d,
+           std::uint64_t index, std::uint64_t seed, const std::string& scratch) {
+    const std::string group = group_key(d, loaded.scene);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      ++result_.stats.hits;
+      auto it = groups_.find(group);
+      if (it != groups_.end() && it->second.minimized >= options_.minimize_per_group) {
+        // Counted towards the signature this group minimized to most recently.
+        Finding& f = result_.findings[it->second.finding];
+        ++f.hits;
+        if (f.scene_indices.size() < 8) f.scene_indices.push_back(index);
+        return;
+      }
+      ++groups_[group].minimized;
+    }
+    CaseNode start = doc;
+    start.erase("description");
+    const std::string path = scratch + "/minimize.yaml";
+    long tests = 0;
+    const auto still_fails = [&](const CaseNode& candidate) {
+      try {
+        const LoadedCase c = write_and_load(candidate, path);
+        if (!c.warnings.empty()) return false;  // probably not what a person would mean
+        if (!open_polygon_reason(c.scene).empty()) return false;  // the spec leaves it open
+        ++tests;
+        const auto v = oracle_.judge(c, {d.pair});
+        return v.front().has_value() && v.front()->kind == d.kind;
+      } catch (const std::exception&) {
+        return false;
+      }
+    };
+    MinimizeLimits limits = options_.minimize;
+    limits.max_seconds = std::max(1.0, std::min(limits.max_seconds, remaining()));
+    const MinimizeResult m = minimize_case(start, still_fails, limits);
+    // The minimized case judged once more, for the images and the pixel of the report.
+    Disagreement final_d = d;
+    try {
+      const LoadedCase c = write_and_load(m.doc, path);
+      const auto v = oracle_.judge(c, {d.pair});
+      if (v.front()) final_d = *v.front();
+    } catch (const std::exception&) {
+    }
+    Signature sig{d.pair.label(), d.kind, state_keys(m.doc)};
+    const std::string known = known_.recognise(sig, oracle_, options_.minimize);
+    std::lock_guard<std::mutex> lock(mutex_);
+    result_.stats.minimize_comparisons += tests;
+    std::size_t at = 0;
+    while (at < result_.findings.size() && result_.findings[at].signature != sig) ++at;
+    if (at == result_.findings.size()) {
+      Finding f;
+      f.signature = sig;
+      f.known = known;
+      f.minimized = m.doc;
+      f.original = doc;
+      f.disagreement = std::move(final_d);
+      f.scene_index = index;
+      f.scene_seed = seed;
+      f.minimize_tests = m.tests;
+      result_.findings.push_back(std::move(f));
+    }
+    Finding& f = result_.findings[at];
+    ++f.hits;
+    ++f.minimized_hits;
+    if (f.scene_indices.size() < 8) f.scene_indices.push_back(index);
+    groups_[group].finding = at;
+  }
+
+  struct Group {
+    int minimized = 0;
+    std::size_t finding = 0;
+  };
+
+  const ExploreOptions& options_;
+  Oracle& oracle_;
+  std::FILE* progress_;
+  Clock::time_point start_;
+  KnownDeviations known_;
+  std::vector<std::string> backends_;
+  std::mutex mutex_;
+  std::condition_variable done_;
+  int running_ = std::max(1, options_.jobs);
+  std::uint64_t next_ = options_.first_scene;
+  std::set<std::string> coverage_;
+  std::map<std::string, Group> groups_;
+  ExploreResult result_;
+};
+
+}  // namespace
+
+ExploreResult explore(const ExploreOptions& options, Oracle& oracle, std::FILE* progress) {
+  std::filesystem::create_directories(options.out_dir + "/work/known");
+  return Exploration(options, oracle, progress).run();
+}
+
+CaseNode explore_scene(std::uint64_t seed, std::uint64_t index) {
+  return generate_scene(scene_seed(seed, index)).doc;
+}
+
+}  // namespace glc

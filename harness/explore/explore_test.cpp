@@ -1,0 +1,108 @@
+#include "harness/explore/explore.h"
+
+#include <filesystem>
+
+#include <catch2/catch.hpp>
+
+#include "harness/backends/catalog.h"
+#include "harness/explore/explore_report.h"
+#include "harness/explore/generator.h"
+#include "harness/explore/geometry_rules.h"
+#include "harness/explore/planted_oracle_test.h"
+#include "harness/explore/rng.h"
+#include "harness/explore/scene_file.h"
+
+namespace glc {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path fresh(const std::string& name) {
+  const fs::path dir = fs::path(GLC_BINARY_DIR) / "test-output" / "explore" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+TEST_CASE("explore groups every hit of a planted bug under one signature") {
+  const fs::path dir = fresh("planted");
+  ExploreOptions options;
+  options.seed = 11;
+  options.max_scenes = 150;
+  options.jobs = 1;
+  options.backends = {"osmesa"};
+  options.known_cases = "";
+  options.out_dir = dir.string();
+  test::PlantedOracle oracle;
+  ExploreResult result = explore(options, oracle, nullptr);
+
+  // How many of those scenes carry the bug, judged without the explorer.
+  long planted = 0, open = 0;
+  for (std::uint64_t i = 0; i < 150; ++i) {
+    const LoadedCase c = write_and_load(explore_scene(11, i), (dir / "check.yaml").string());
+    if (!open_polygon_reason(c.scene).empty()) {
+      ++open;  // not judged: the spec leaves a non-convex polygon open
+      continue;
+    }
+    planted += test::has_planted_bug(c.scene) ? 1 : 0;
+  }
+  REQUIRE(planted > 0);
+  CHECK(result.stats.scenes == 150);
+  CHECK(result.stats.invalid_scenes == 0);
+  CHECK(result.stats.open_scenes == open);
+  CHECK(open < 15);
+  // One pair per judged scene: osmesa; no GLSL backend, so no built-in state probe.
+  CHECK(result.stats.comparisons == 150 - open);
+  CHECK(result.stats.hits == planted);
+  REQUIRE(result.findings.size() == 1);
+  const Finding& f = result.findings.front();
+  CHECK(f.hits == planted);
+  CHECK(f.signature.pair == "reference vs osmesa");
+  CHECK(f.signature.keys ==
+        std::set<std::string>{"enable=lighting", "lights.spot_cutoff=0", "shade_model=flat"});
+
+  const std::string report = write_explore_report(result, options);
+  CHECK(fs::exists(report));
+  REQUIRE(!f.file.empty());
+  const fs::path finding = dir / result.findings.front().file;
+  CHECK(fs::exists(finding));
+  // The finding is an ordinary case: it loads, and the planted bug is still in it.
+  const LoadedCase loaded =
+      load_case(finding.string(), (dir / "findings").string(), backend_vocabulary());
+  CHECK(test::has_planted_bug(loaded.scene));
+  CHECK(loaded.description.find("reference vs osmesa") != std::string::npos);
+}
+
+TEST_CASE("two runs with one seed judge the same scenes") {
+  CHECK(write_case_yaml(explore_scene(5, 3)) == write_case_yaml(explore_scene(5, 3)));
+  CHECK(write_case_yaml(explore_scene(5, 3)) != write_case_yaml(explore_scene(6, 3)));
+}
+
+TEST_CASE("a finding's header says what differs, where and what it needs") {
+  Finding f;
+  f.signature = {"reference vs osmesa", "image", {"enable=lighting", "shade_model=flat"}};
+  f.disagreement.pair.expected.backend = "reference";
+  f.disagreement.pair.actual.backend = "osmesa";
+  f.disagreement.kind = "image";
+  f.disagreement.summary = "max difference 200 LSB";
+  f.disagreement.has_pixel = true;
+  f.disagreement.worst.x = 3;
+  f.disagreement.worst.y = 2;
+  f.disagreement.worst.expected = {201, 201, 201, 255};
+  f.disagreement.worst.actual = {10, 10, 10, 255};
+  f.disagreement.failing = 7;
+  f.hits = 4;
+  f.scene_indices = {2, 9};
+  ExploreOptions options;
+  options.seed = 77;
+  const std::string h = finding_header(f, options);
+  CHECK(h.find("--seed 77") != std::string::npos);
+  CHECK(h.find("What differs: reference vs osmesa, image") != std::string::npos);
+  CHECK(h.find("window pixel (3, 2)") != std::string::npos);
+  CHECK(h.find("expected (201, 201, 201, 255)") != std::string::npos);
+  CHECK(h.find("actual (10, 10, 10, 255)") != std::string::npos);
+  CHECK(h.find("Needs: enable=lighting, shade_model=flat") != std::string::npos);
+}
+
+}  // namespace
+}  // namespace glc

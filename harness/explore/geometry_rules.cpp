@@ -1,0 +1,82 @@
+#include "harness/explore/geometry_rules.h"
+
+#include <vector>
+
+namespace glc {
+namespace {
+
+// Convex: every turn the same way (straight ones aside) and the turns adding up to one turn
+// (a star polygon turns the same way at every vertex but winds more than once). A polygon of
+// zero area draws nothing whichever way it is split, so it passes.
+bool convex_or_empty(const std::vector<glm::dvec2>& p) {
+  const std::size_t n = p.size();
+  double area = 0, extent = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const glm::dvec2 a = p[i], b = p[(i + 1) % n];
+    area += a.x * b.y - a.y * b.x;
+    extent = std::max(extent, glm::length(b - a));
+  }
+  if (std::abs(area) <= 1e-9 * extent * extent) return true;
+  int sign = 0;
+  double winding = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const glm::dvec2 a = p[(i + 1) % n] - p[i];
+    const glm::dvec2 b = p[(i + 2) % n] - p[(i + 1) % n];
+    const double cross = a.x * b.y - a.y * b.x;
+    const double scale = glm::length(a) * glm::length(b);
+    if (scale == 0) continue;  // a repeated vertex
+    if (std::abs(cross) <= 1e-9 * scale) {
+      if (glm::dot(a, b) < 0) return false;  // folds back on itself
+      continue;
+    }
+    const int s = cross > 0 ? 1 : -1;
+    if (sign != 0 && s != sign) return false;
+    sign = s;
+    winding += std::atan2(cross, glm::dot(a, b));
+  }
+  return std::abs(std::abs(winding) - 2 * 3.141592653589793) < 1e-6;
+}
+
+}  // namespace
+
+std::string open_polygon_reason(const Scene& scene) {
+  for (std::size_t d = 0; d < scene.draws.size(); ++d) {
+    const Draw& draw = scene.draws[d];
+    const glm::dmat4 clip_from_object = draw.projection * draw.modelview;
+    std::vector<glm::dvec2> window;
+    bool behind = false;
+    for (const Vertex& v : draw.vertices) {
+      const glm::dvec4 c = clip_from_object * v.position;
+      behind = behind || c.w <= 0;
+      // Window x and y up to the viewport's scale, which keeps convexity as long as the
+      // aspect is positive.
+      window.push_back(c.w > 0 ? glm::dvec2(c.x / c.w * scene.width, c.y / c.w * scene.height)
+                               : glm::dvec2(0));
+    }
+    std::vector<std::vector<glm::dvec2>> polygons;
+    const std::size_t n = window.size();
+    switch (draw.primitive) {
+      case Primitive::quads:
+        for (std::size_t i = 0; i + 4 <= n; i += 4)
+          polygons.push_back({window[i], window[i + 1], window[i + 2], window[i + 3]});
+        break;
+      case Primitive::quad_strip:
+        for (std::size_t i = 0; i + 4 <= n; i += 2)
+          polygons.push_back({window[i], window[i + 1], window[i + 3], window[i + 2]});
+        break;
+      case Primitive::polygon:
+        if (n > 3) polygons.push_back(window);
+        break;
+      default:
+        break;
+    }
+    if (polygons.empty()) continue;
+    const std::string where = "draw " + std::to_string(d);
+    if (behind) return where + ": a polygon vertex has clip w <= 0";
+    for (const auto& p : polygons)
+      if (!convex_or_empty(p)) return where + ": a polygon is not convex in window space";
+  }
+  return {};
+}
+
+}  // namespace glc

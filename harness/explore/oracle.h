@@ -1,0 +1,37 @@
+// What judges a scene: the renders and the comparer (RenderingOracle), or a stand-in in tests.
+// The minimizer and the explorer see only this interface, so a planted disagreement can be
+// shrunk deterministically without a GL.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "harness/explore/check_pair.h"
+
+namespace glc {
+
+class Oracle {
+ public:
+  virtual ~Oracle() = default;
+  // One verdict per pair, in order: nullopt where the pair agrees (or cannot be judged: a
+  // backend that does not support the scene).
+  virtual std::vector<std::optional<Disagreement>> judge(const LoadedCase& loaded,
+                                                         const std::vector<CheckPair>& pairs) = 0;
+};
+
+// The real one. Each variant renders once per call and is shared by the pairs that use it.
+// Mesa and GLSL backends render in a worker process (render_case.h, as `glconform run` does);
+// the CPU reference renders in this process, since every scene explore makes or shrinks is
+// small (at most 64 x 64 pixels and a few hundred vertices). The comparer's rules are the
+// suite's: edge and undefined masks, the pair's tolerance.
+class RenderingOracle : public Oracle {
+ public:
+  std::vector<std::optional<Disagreement>> judge(const LoadedCase& loaded,
+                                                 const std::vector<CheckPair>& pairs) override;
+};
+
+// The comparer's verdict on two images as a disagreement, or nullopt when they agree.
+std::optional<Disagreement> compare_images(const CheckPair& pair, const Image& expected,
+                                           const Image& actual);
+
+}  // namespace glc
