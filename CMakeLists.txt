@@ -102,5 +102,6 @@ endfunction()
 
 add_subdirectory(scene)
 add_subdirectory(reference_impl)
+add_subdirectory(ground_truth)
 add_subdirectory(harness)
 add_subdirectory(tests)

@@ -31,7 +31,7 @@ TEST_CASE("glconform --help lists every subcommand") {
   CHECK(top.exit_code == 0);
   CHECK(listed_commands() == std::set<std::string>{"bench", "coverage", "diff", "explore",
                                                    "goldens", "grade", "merge", "render", "run",
-                                                   "view"});
+                                                   "stability", "view"});
 }
 
 TEST_CASE("every subcommand answers --help and -h with usage, options and exit codes") {

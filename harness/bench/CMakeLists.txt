@@ -1,1 +1,1 @@
-glc_folder_library(glc_bench LINK glc_isolation glc_report glc_compare glc_case glc_text)
+glc_folder_library(glc_bench LINK glc_isolation glc_report glc_compare glc_case glc_text glc_ground_truth)

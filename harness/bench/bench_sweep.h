@@ -24,6 +24,14 @@ struct BenchOptions {
   std::optional<FramebufferSize> size;  // overrides each case's `size`
   std::string out_dir = "bench";
   std::string cases_root = "cases";  // case names are paths under it without .yaml
+  // --sweep: the ground-truth sweep of sweep_run.h instead of the cases; the lists are its
+  // SweepOptions (empty: that option's default there).
+  bool sweep = false;
+  // --features: the reference's cost per enabled feature (feature_cost.h) at --size (its
+  // width; default 512).
+  bool features = false;
+  std::vector<std::string> scenes, shadings, precisions;
+  std::vector<int> slices, sizes;
 };
 
 struct TimingSummary {

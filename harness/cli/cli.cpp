@@ -47,8 +47,13 @@ constexpr Command kCommands[] = {
      &kGradeHelp},
     {"bench", cmd_bench,
      "bench [CASES...] [--backends A,B] [--repeat N] [--size WxH] [--out DIR]\n      speed vs "
-     "accuracy sweep: DIR/bench.csv, DIR/bench.svg, a table of time ratios to the reference",
+     "accuracy sweep: DIR/bench.csv, DIR/bench.svg, a table of time ratios to the reference;\n"
+     "      --sweep: every shading against the analytic ground truth, DIR/sweep.{csv,md,svg}",
      &kBenchHelp},
+    {"stability", cmd_stability,
+     "stability [CASES...] [--backends A,B|none] [--out FILE]\n      float vs double, Mesa vs "
+     "double and NaN/Inf per case (default cases/extremes), as Markdown",
+     &kStabilityHelp},
     {"coverage", cmd_coverage,
      "coverage [PATHS...] [--out DIR]\n      which GL parameter, mode and boundary value each case "
      "reaches; exit 0 all reached, 1 a row not reached, 2 bad input",

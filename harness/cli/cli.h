@@ -19,6 +19,7 @@ int cmd_diff(const Args& args);
 int cmd_goldens(const Args& args);
 int cmd_grade(const Args& args);
 int cmd_bench(const Args& args);
+int cmd_stability(const Args& args);
 int cmd_coverage(const Args& args);
 int cmd_explore(const Args& args);
 int cmd_view(const Args& args);

@@ -150,7 +150,29 @@ exit: 0 graded, whatever the students scored; 1 the expected images or the class
       FILE) could not be made; 2 bad input (options, rubric, submissions), nothing written
 )";
 
+const char* const kStabilityHelp = R"(usage: glconform stability [CASES...] [options]
+
+Numerical stability at the extremes (docs/stability.md). For each case (default: the folder
+extremes under the cases root): the float reference against the double one, per vertex and
+Phong (max LSB, share of pixels, the worst pixel and the term of the lighting equation that
+carries it); each Mesa backend against the double reference of its shading; and every NaN or
+infinity met in the vertex stage or the lighting factors, in float and in double. None may reach
+the output; pixels whose value the spec leaves undefined are marked and left out. Writes FILE
+(Markdown) and checks the report's invariants.
+
+options:
+  --backends A,B     Mesa backends to compare, or none (default: every Mesa backend)
+  --out FILE         the report (default: stability.md)
+  --cases-root DIR   folder case names are relative to (default: cases)
+  -h, --help         this text
+
+exit: 0 written and every invariant holds; 1 an invariant failed or a file could not be
+written; 2 bad input, nothing written
+)";
+
 const char* const kBenchHelp = R"(usage: glconform bench [CASES...] [options]
+       glconform bench --sweep [sweep options]
+       glconform bench --features [--size WxH] [--repeat N] [--out DIR]
 
 Times every case x backend (default: the built-in bench scenes) after one warm-up render, each
 Mesa backend in a worker process of its own, and measures each image's error against the double-precision
@@ -164,6 +186,23 @@ options:
   --out DIR          output folder (default: bench)
   --cases-root DIR   folder case names are relative to (default: cases)
   -h, --help         this text
+
+--sweep measures every shading against the analytic ground truth of its scene instead
+(docs/accuracy.md): scene x shading x tessellation x precision x backend x size, the median
+of --repeat renders after a warm-up, wall and CPU time, RMSE and max error in LSB. Writes
+DIR/sweep.csv, DIR/sweep.md and DIR/sweep.svg and prints where each method stops paying.
+sweep options:
+  --scenes A,B       sphere, torus, plane (default: all three)
+  --slices N,M       tessellations, each 4..1024 (default: 8,32)
+  --sizes N,M        square framebuffer sides, each 1..8192 (default: 128)
+  --shadings A,B     flat, gouraud, phong (default: all three)
+  --precisions A,B   double, float: the reference's (default: both; Mesa is float)
+  --backends A,B     reference, reference-phong, reference-float, reference-phong-float,
+                     osmesa, osmesa-softpipe, glsl-gouraud, glsl-phong (default: all)
+
+--features times the double reference on one sphere with 1 light, 8 lights, a spot, attenuation
+and lighting off, per vertex and per fragment: the whole render and the lighting stage alone,
+at --size (its width, square; default 512) x --repeat. Writes DIR/features.md.
 
 exit: 0 measured and written; 1 a render or a file failed; 2 bad input, nothing written
 )";

@@ -10,6 +10,7 @@ extern const char* const kDiffHelp;
 extern const char* const kGoldensHelp;
 extern const char* const kGradeHelp;
 extern const char* const kBenchHelp;
+extern const char* const kStabilityHelp;
 extern const char* const kCoverageHelp;
 extern const char* const kExploreHelp;
 extern const char* const kViewHelp;

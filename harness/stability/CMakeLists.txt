@@ -1,0 +1,1 @@
+glc_folder_library(glc_stability LINK glc_isolation glc_compare glc_case glc_text glc_reference)
