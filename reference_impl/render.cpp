@@ -110,7 +110,7 @@ class DrawRenderer {
     if (phong_) {
       write4(c.varyings, eye_position, eye_[i].eye_position);
       write4(c.varyings, eye_normal, RVec4<Real>(eye_[i].eye_normal, Real(0)));
-      write4(c.varyings, current_color, eye_[i].color);
+      write4(c.varyings, current_color, carried_color(i));
       return c;
     }
     const LitColors<Real>& l = lit_[i];
@@ -149,9 +149,14 @@ class DrawRenderer {
       rasterize({&w.vertices[0], &w.vertices[i], &w.vertices[i + 1]}, w);
   }
 
-  // The current colour phong.vert carries in gl_FrontColor, at the provoking vertex.
-  const RVec4<Real>& provoking_color(const AssembledTriangle& t) const {
-    return eye_[t.provoking].color;
+  // The current colour of vertex i as a per-fragment shader carries it in gl_FrontColor: clamped
+  // to [0, 1] like every colour a vertex shader writes (spec 2.14.6, which 2.15.3 applies to the
+  // colour varyings), so colour material reads at most 1 per component at the fragment.
+  RVec4<Real> carried_color(int i) const { return clamped(eye_[i].color); }
+
+  // That colour at the provoking vertex, for flat shading (flat_current_color_).
+  RVec4<Real> provoking_color(const AssembledTriangle& t) const {
+    return carried_color(t.provoking);
   }
 
   static RVec4<Real> shade_per_vertex(const std::array<Real, kMaxVaryings>& v, bool back) {
