@@ -1,11 +1,15 @@
 #include "harness/backends/egl_context.h"
 
 #include <cstdio>
+#include <map>
+#include <mutex>
+#include <utility>
 #include <vector>
 
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 
+#include "harness/backends/context_reuse.h"
 #include "harness/backends/dynamic_library.h"
 
 namespace glc {
@@ -52,13 +56,36 @@ std::string egl_failure(const char* call) {
   return buf;
 }
 
+// Contexts kept for the next render of this process (context_reuse.h), by display.
+std::mutex kept_mutex;
+std::vector<std::pair<EGLDisplay, EGLContext>> kept_contexts;
+
+EGLContext take_kept(EGLDisplay display) {
+  const std::lock_guard<std::mutex> lock(kept_mutex);
+  for (auto it = kept_contexts.begin(); it != kept_contexts.end(); ++it) {
+    if (it->first != display) continue;
+    const EGLContext c = it->second;
+    kept_contexts.erase(it);
+    return c;
+  }
+  return EGL_NO_CONTEXT;
+}
+
 class EglContext final : public GlContext {
  public:
   EglContext(EGLDisplay display, EGLContext context) : display_(display), context_(context) {}
+  // The display stays initialized (initialized_display), so the next render reuses the driver
+  // it loaded. With contexts kept, the context goes back to its initial state and waits for the
+  // next render; otherwise (or when the reset failed) it is destroyed.
   ~EglContext() override {
+    const bool keep = contexts_kept() && restore_initial_state(egl_proc);
     egl().make_current(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-    egl().destroy_context(display_, context_);
-    egl().terminate(display_);
+    if (!keep) {
+      egl().destroy_context(display_, context_);
+      return;
+    }
+    const std::lock_guard<std::mutex> lock(kept_mutex);
+    kept_contexts.emplace_back(display_, context_);
   }
   std::optional<RenderFailure> load() { return load_entry_points(egl_proc); }
 
@@ -95,6 +122,26 @@ std::optional<EGLDisplay> open_display(std::optional<int> index, std::string& wh
   return d == EGL_NO_DISPLAY ? std::nullopt : std::optional<EGLDisplay>(d);
 }
 
+// open_display and eglInitialize, once per device for the process: EGL gives the same display
+// again for the same platform and device, and eglTerminate would unload the driver that the
+// next render loads again.
+std::optional<EGLDisplay> initialized_display(std::optional<int> device, std::string& why) {
+  static std::mutex mutex;
+  static std::map<int, EGLDisplay> initialized;  // -1: the surfaceless platform
+  const std::lock_guard<std::mutex> lock(mutex);
+  const int key = device.value_or(-1);
+  if (auto found = initialized.find(key); found != initialized.end()) return found->second;
+  const std::optional<EGLDisplay> display = open_display(device, why);
+  if (!display) return std::nullopt;
+  EGLint major = 0, minor = 0;
+  if (!egl().initialize(*display, &major, &minor)) {
+    why = egl_failure("eglInitialize");
+    return std::nullopt;
+  }
+  initialized.emplace(key, *display);
+  return display;
+}
+
 }  // namespace
 
 ContextOrFailure create_egl_context(std::optional<int> device) {
@@ -103,11 +150,8 @@ ContextOrFailure create_egl_context(std::optional<int> device) {
   if (!lib.library.loaded()) return context_failure(Kind::not_supported, lib.library.error());
   if (!lib.complete) return context_failure(Kind::not_supported, "libEGL lacks EGL 1.5 calls");
   std::string why;
-  const std::optional<EGLDisplay> display = open_display(device, why);
+  const std::optional<EGLDisplay> display = initialized_display(device, why);
   if (!display) return context_failure(Kind::not_supported, why);
-  EGLint major = 0, minor = 0;
-  if (!lib.initialize(*display, &major, &minor))
-    return context_failure(Kind::not_supported, egl_failure("eglInitialize"));
   if (!lib.bind_api(EGL_OPENGL_API))
     return context_failure(Kind::not_supported, egl_failure("eglBindAPI(EGL_OPENGL_API)"));
   // No surface type (an FBO is drawn into) and 8 alpha bits asked for explicitly: otherwise a
@@ -127,13 +171,17 @@ ContextOrFailure create_egl_context(std::optional<int> device) {
                                     EGL_CONTEXT_OPENGL_PROFILE_MASK,
                                     EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT,
                                     EGL_NONE};
-  EGLContext raw = lib.create_context(*display, config, EGL_NO_CONTEXT, context_attribs);
+  const EGLContext reused = contexts_kept() ? take_kept(*display) : EGL_NO_CONTEXT;
+  EGLContext raw = reused != EGL_NO_CONTEXT
+                       ? reused
+                       : lib.create_context(*display, config, EGL_NO_CONTEXT, context_attribs);
   if (raw == EGL_NO_CONTEXT)
     return context_failure(Kind::not_supported, egl_failure("eglCreateContext(2.1 compat)"));
   auto context = std::make_unique<EglContext>(*display, raw);
   if (!lib.make_current(*display, EGL_NO_SURFACE, EGL_NO_SURFACE, raw))
     return context_failure(Kind::not_supported, egl_failure("eglMakeCurrent(no surface)"));
   if (auto failure = context->load()) return {nullptr, failure};
+  if (contexts_kept()) save_initial_state(egl_proc);
   return {std::move(context), std::nullopt};
 }
 

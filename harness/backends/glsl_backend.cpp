@@ -30,17 +30,19 @@ class GlslBackend final : public Backend {
     std::string error;
     const std::optional<ShaderPair> sources = source_(error);
     if (!sources) return failed_render({Kind::other, error});
-    ContextOrFailure c = create_osmesa_context(GalliumDriver::llvmpipe, scene.width, scene.height);
+    // A fresh context per render, sharing its programs with the process's earlier renders: the
+    // state is the GL's defaults, the compiled program is reused (docs/workers.md).
+    ContextOrFailure c =
+        create_osmesa_context(GalliumDriver::llvmpipe, scene.width, scene.height, true);
     if (c.failure) return failed_render(*c.failure);
     const GlApi& gl = c.context->gl();
-    const ProgramOrFailure program = build_program(gl, *sources);
+    const ProgramOrFailure program = cached_program(gl, *sources);
     if (program.failure)
       return failed_render(*program.failure, c.context->renderer(), c.context->version());
     RenderResult result = replay_scene(*c.context, scene, [&](const GlApi& api, const Draw& d) {
       set_state_uniforms(api, program.program, d.state);
     });
     gl.glUseProgram(0);
-    gl.glDeleteProgram(program.program);
     return result;
   }
 

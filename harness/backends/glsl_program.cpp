@@ -1,5 +1,9 @@
 #include "harness/backends/glsl_program.h"
 
+#include <list>
+#include <mutex>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace glc {
@@ -68,6 +72,27 @@ ProgramOrFailure build_program(const GlApi& gl, const ShaderPair& sources) {
   }
   gl.glUseProgram(program);
   return {program, std::nullopt};
+}
+
+ProgramOrFailure cached_program(const GlApi& gl, const ShaderPair& sources) {
+  static std::mutex mutex;
+  static std::list<std::pair<std::string, GLuint>> cache;  // most recently used first
+  const std::string key = sources.vertex + '\0' + sources.fragment;
+  const std::lock_guard<std::mutex> lock(mutex);
+  for (auto it = cache.begin(); it != cache.end(); ++it) {
+    if (it->first != key) continue;
+    cache.splice(cache.begin(), cache, it);
+    gl.glUseProgram(it->second);
+    return {it->second, std::nullopt};
+  }
+  ProgramOrFailure built = build_program(gl, sources);
+  if (built.failure) return built;
+  cache.emplace_front(key, built.program);
+  if (cache.size() > kMaxCachedPrograms) {
+    gl.glDeleteProgram(cache.back().second);
+    cache.pop_back();
+  }
+  return built;
 }
 
 }  // namespace glc

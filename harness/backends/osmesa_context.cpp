@@ -1,10 +1,12 @@
 #include "harness/backends/osmesa_context.h"
 
 #include <cstdlib>
+#include <mutex>
 #include <vector>
 
 #include <GL/osmesa.h>
 
+#include "harness/backends/context_reuse.h"
 #include "harness/backends/dynamic_library.h"
 
 namespace glc {
@@ -35,11 +37,45 @@ void* osmesa_proc(const char* name) {
   return reinterpret_cast<void*>(osmesa().get_proc_address(name));
 }
 
+// Contexts kept for the next render of this process (context_reuse.h), by driver and sharing.
+struct KeptContext {
+  OSMesaContext context = nullptr;
+  GalliumDriver driver = GalliumDriver::llvmpipe;
+  bool shared = false;
+};
+
+std::mutex kept_mutex;
+std::vector<KeptContext> kept_contexts;
+
+OSMesaContext take_kept(GalliumDriver driver, bool shared) {
+  const std::lock_guard<std::mutex> lock(kept_mutex);
+  for (auto it = kept_contexts.begin(); it != kept_contexts.end(); ++it) {
+    if (it->driver != driver || it->shared != shared) continue;
+    const OSMesaContext c = it->context;
+    kept_contexts.erase(it);
+    return c;
+  }
+  return nullptr;
+}
+
 class OsmesaContext final : public GlContext {
  public:
-  OsmesaContext(OSMesaContext context, int width, int height)
-      : context_(context), buffer_(static_cast<std::size_t>(width) * height * 4) {}
-  ~OsmesaContext() override { osmesa().destroy_context(context_); }
+  OsmesaContext(OSMesaContext context, int width, int height, GalliumDriver driver, bool shared)
+      : context_(context),
+        buffer_(static_cast<std::size_t>(width) * height * 4),
+        driver_(driver),
+        shared_(shared) {}
+  // With contexts kept, the context goes back to its initial state and waits for the next
+  // render; otherwise (or when the reset failed) it is destroyed.
+  ~OsmesaContext() override {
+    if (contexts_kept() && restore_initial_state(osmesa_proc)) {
+      osmesa().make_current(nullptr, nullptr, 0, 0, 0);  // the buffer goes with this object
+      const std::lock_guard<std::mutex> lock(kept_mutex);
+      kept_contexts.push_back({context_, driver_, shared_});
+      return;
+    }
+    osmesa().destroy_context(context_);
+  }
 
   bool make_current(int width, int height) {
     return osmesa().make_current(context_, buffer_.data(), GL_UNSIGNED_BYTE, width, height);
@@ -49,7 +85,19 @@ class OsmesaContext final : public GlContext {
  private:
   OSMesaContext context_;
   std::vector<unsigned char> buffer_;  // the default framebuffer OSMesa insists on
+  GalliumDriver driver_;
+  bool shared_;
 };
+
+// A kept context made current on a framebuffer of another size: the viewport and scissor box
+// a fresh context would have (spec 2.11.1, 4.1.2: the window's size when first made current).
+void set_window_rectangles(int width, int height) {
+  using Rect = void (*)(GLint, GLint, GLsizei, GLsizei);
+  const auto viewport = reinterpret_cast<Rect>(osmesa_proc("glViewport"));
+  const auto scissor = reinterpret_cast<Rect>(osmesa_proc("glScissor"));
+  if (viewport) viewport(0, 0, width, height);
+  if (scissor) scissor(0, 0, width, height);
+}
 
 // Gallium reads GALLIUM_DRIVER when the first context of the process is made; setting it later
 // changes nothing, which the renderer check below then reports.
@@ -60,13 +108,21 @@ void choose_driver_for_process(GalliumDriver driver) {
   setenv("GALLIUM_DRIVER", gallium_driver_name(driver), 1);
 }
 
+// The context every shared context shares its objects with: made once per process, never
+// current and never destroyed, so the objects outlive each render's context. nullptr when it
+// cannot be made (then a shared context shares nothing).
+OSMesaContext share_root(const int* attribs) {
+  static const OSMesaContext root = osmesa().create_context_attribs(attribs, nullptr);
+  return root;
+}
+
 }  // namespace
 
 const char* gallium_driver_name(GalliumDriver driver) {
   return driver == GalliumDriver::softpipe ? "softpipe" : "llvmpipe";
 }
 
-ContextOrFailure create_osmesa_context(GalliumDriver driver, int width, int height) {
+ContextOrFailure create_osmesa_context(GalliumDriver driver, int width, int height, bool shared) {
   using Kind = RenderFailure::Kind;
   const OsmesaLibrary& lib = osmesa();
   if (!lib.library.loaded()) return context_failure(Kind::not_supported, lib.library.error());
@@ -88,14 +144,18 @@ ContextOrFailure create_osmesa_context(GalliumDriver driver, int width, int heig
                          OSMESA_CONTEXT_MINOR_VERSION,
                          1,
                          0};
-  OSMesaContext raw = lib.create_context_attribs(attribs, nullptr);
+  const OSMesaContext reused = contexts_kept() ? take_kept(driver, shared) : nullptr;
+  OSMesaContext raw =
+      reused ? reused : lib.create_context_attribs(attribs, shared ? share_root(attribs) : nullptr);
   if (raw == nullptr)
     return context_failure(Kind::not_supported,
                            "OSMesaCreateContextAttribs gave no GL 2.1 compatibility context");
-  auto context = std::make_unique<OsmesaContext>(raw, width, height);
+  auto context = std::make_unique<OsmesaContext>(raw, width, height, driver, shared);
   if (!context->make_current(width, height))
     return context_failure(Kind::not_supported, "OSMesaMakeCurrent failed");
   if (auto failure = context->load()) return {nullptr, failure};
+  if (reused) set_window_rectangles(width, height);
+  if (contexts_kept()) save_initial_state(osmesa_proc);
   const std::string renderer = context->renderer();
   if (renderer.rfind(gallium_driver_name(driver), 0) != 0)
     return context_failure(Kind::not_supported,

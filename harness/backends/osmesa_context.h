@@ -13,7 +13,11 @@ const char* gallium_driver_name(GalliumDriver driver);
 
 // A current context whose default framebuffer is width x height; rendering goes to an FBO
 // anyway (gl_replay.h). not_supported when libOSMesa is missing, the context cannot be made or
-// the process already runs another Gallium driver.
-ContextOrFailure create_osmesa_context(GalliumDriver driver, int width, int height);
+// the process already runs another Gallium driver. A `shared` context shares its objects
+// (programs, buffers, display lists) with every other shared context of the process, so a
+// program compiled in one render can be used by the next (glsl_backend.cpp); an object a render
+// leaves undeleted then outlives that render.
+ContextOrFailure create_osmesa_context(GalliumDriver driver, int width, int height,
+                                       bool shared = false);
 
 }  // namespace glc

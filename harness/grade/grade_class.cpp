@@ -12,6 +12,7 @@
 #include "harness/grade/grade_student_view.h"
 #include "harness/grade/grade_text.h"
 #include "harness/grade/submission_files.h"
+#include "harness/isolation/job_slots.h"
 #include "harness/isolation/render_case.h"
 #include "harness/report/report_files.h"
 #include "harness/text/utc_time.h"
@@ -136,8 +137,14 @@ std::vector<StudentGrade> grade_class(const Rubric& rubric,
   std::atomic<std::size_t> next{0};
   std::mutex mutex;
   int done = 0;
+  // `jobs` students at a time; a hanging render steps out of its slot into the background
+  // (job_slots.h), so more threads than slots are kept.
+  JobSlots slots(std::max(1, options.jobs));
   auto worker = [&] {
-    for (std::size_t i = next++; i < submissions.size(); i = next++) {
+    for (;;) {
+      const JobSlots::Seat seat(slots);
+      const std::size_t i = next++;
+      if (i >= submissions.size()) break;
       const std::string started = utc_now();
       const auto start = std::chrono::steady_clock::now();
       clear_student_folders(options.out_dir, submissions[i].student);
@@ -159,8 +166,8 @@ std::vector<StudentGrade> grade_class(const Rubric& rubric,
       grades[i] = std::move(g);
     }
   };
-  const int threads =
-      std::max(1, std::min<int>(options.jobs, static_cast<int>(submissions.size())));
+  const int threads = std::max(
+      1, std::min<int>(options.jobs + kBackgroundRenders, static_cast<int>(submissions.size())));
   std::vector<std::jthread> pool;
   for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
   worker();

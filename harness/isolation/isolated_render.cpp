@@ -12,7 +12,10 @@
 #include "harness/image/png_io.h"
 #include "harness/image/raw_image.h"
 #include "harness/isolation/child_process.h"
+#include "harness/isolation/job_slots.h"
 #include "harness/isolation/render_info.h"
+#include "harness/isolation/worker_pool.h"
+#include "harness/isolation/worker_process.h"
 #include "harness/isolation/worker_request.h"
 
 extern char** environ;
@@ -93,7 +96,74 @@ std::vector<double> read_times(const std::string& path) {
   return seconds;
 }
 
-// Starts the worker for `request` (its result_dir a fresh TempDir) and waits at most `timeout`.
+RenderResult timed_out(double timeout, const std::string& child_stderr) {
+  return failure(Kind::timeout, with_stderr("no result after " + seconds_text(timeout) +
+                                                " s; the render was killed",
+                                            child_stderr));
+}
+
+// Whether a worker that answered `code` with `result` may take the next render: after a
+// success, a bad case, a backend that cannot render here, a compile or a GL error, yes (the
+// next render gets a fresh context); after a failure of the worker itself (out of memory, a
+// file it could not write) it is ended.
+bool may_serve_again(int code, const RenderResult& result) {
+  if (code == 0 || code == 2 || code == 3) return true;
+  return code == 1 && result.failure &&
+         (result.failure->kind == Kind::compile_error || result.failure->kind == Kind::gl_error);
+}
+
+// The render asked of a persistent worker of the pool (worker_pool.h), its files in `dir`.
+WorkerResult ask_pooled_worker(const WorkerRequest& request, const IsolationOptions& options,
+                               double timeout, const std::string& dir) {
+  WorkerKey key;
+  key.program = options.program.empty() ? default_worker_program() : options.program;
+  key.env = child_environment(request.backend, options.egl_device);
+  add_worker_sanitizer_options(key.env, options.address_space_mib);
+  key.address_space_mib = options.address_space_mib;
+  std::string error;
+  std::unique_ptr<WorkerProcess> worker = WorkerPool::instance().take(key, error);
+  if (!worker) return {failure(Kind::other, error), {}, {}};
+  bool stepped_aside = false;
+  const WorkerAnswer answer =
+      worker->ask(request_line(request), timeout, kBackgroundGraceSeconds, [&] {
+        stepped_aside = JobSlots::step_aside();
+        if (stepped_aside) worker->lower_priority();
+      });
+  if (stepped_aside) JobSlots::step_back();
+  if (answer.ended == WorkerAnswer::Ended::timed_out)
+    return {timed_out(timeout, answer.stderr_text), {}, {}};
+  WorkerResult w;
+  const int status = answer.ended == WorkerAnswer::Ended::answered ? W_EXITCODE(answer.code, 0)
+                                                                   : answer.wait_status;
+  w.result = collect(status, dir, answer.stderr_text, request.builtin_state, w.readback);
+  if (answer.ended == WorkerAnswer::Ended::answered && may_serve_again(answer.code, w.result))
+    WorkerPool::instance().give_back(key, std::move(worker));
+  return w;
+}
+
+// The render asked of a worker started for it alone (the one-shot form of worker_request.h).
+WorkerResult run_one_shot_worker(const WorkerRequest& request, const IsolationOptions& options,
+                                 double timeout, const std::string& dir) {
+  std::vector<std::string> args = {
+      options.program.empty() ? default_worker_program() : options.program, "worker"};
+  for (std::string& a : worker_arguments(request)) args.push_back(std::move(a));
+  std::vector<std::string> env = child_environment(request.backend, options.egl_device);
+  add_worker_sanitizer_options(env, options.address_space_mib);
+  const ChildOutcome child = run_child(std::move(args), std::move(env), dir, timeout);
+  if (!child.start_error.empty()) return {failure(Kind::other, child.start_error), {}, {}};
+  if (!child.wait_status) return {timed_out(timeout, child.stderr_text), {}, {}};
+  WorkerResult w;
+  w.result = collect(*child.wait_status, dir, child.stderr_text, request.builtin_state, w.readback);
+  return w;
+}
+
+bool persistent(const IsolationOptions& options, const WorkerRequest& request) {
+  // Timing runs keep a worker of their own: their warm-up is part of what they measure.
+  if (request.repeat > 0) return false;
+  return options.persistent.value_or(options.program.empty());
+}
+
+// Renders `request` in a worker (its result_dir a fresh TempDir), waiting at most `timeout`.
 WorkerResult run_worker(WorkerRequest request, const IsolationOptions& options, double timeout) {
   if (find_backend(request.backend) == nullptr)
     return {failure(Kind::other, unknown_backend(request.backend)), {}, {}};
@@ -103,23 +173,11 @@ WorkerResult run_worker(WorkerRequest request, const IsolationOptions& options, 
   request.result_dir = dir.path();
   request.address_space_mib = options.address_space_mib;
   request.egl_device = options.egl_device;
-  std::vector<std::string> args = {
-      options.program.empty() ? default_worker_program() : options.program, "worker"};
-  for (std::string& a : worker_arguments(request)) args.push_back(std::move(a));
-  std::vector<std::string> env = child_environment(request.backend, options.egl_device);
-  add_worker_sanitizer_options(env, options.address_space_mib);
   const auto start = std::chrono::steady_clock::now();
-  const ChildOutcome child = run_child(std::move(args), std::move(env), dir.path(), timeout);
-  if (!child.start_error.empty()) return {failure(Kind::other, child.start_error), {}, {}};
-  if (!child.wait_status)
-    return {failure(Kind::timeout, with_stderr("no result after " + seconds_text(timeout) +
-                                                   " s; the render was killed",
-                                               child.stderr_text)),
-            {},
-            {}};
-  WorkerResult w;
-  w.result =
-      collect(*child.wait_status, dir.path(), child.stderr_text, request.builtin_state, w.readback);
+  WorkerResult w = persistent(options, request)
+                       ? ask_pooled_worker(request, options, timeout, dir.path())
+                       : run_one_shot_worker(request, options, timeout, dir.path());
+  if (w.result.failure && w.result.failure->kind == Kind::timeout) return w;
   if (w.result.seconds == 0)
     w.result.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -33,6 +33,10 @@ struct IsolationOptions {
   // without OpenImageIO), else this executable itself when it is glconform, else the worker
   // this build made (a test program). Tests may pass their own.
   std::string program;
+  // Whether the render goes to a persistent worker of the pool (docs/workers.md). Unset: yes for
+  // the default program, no for one given above (a stand-in may know only the one-shot form).
+  // Timing runs (time_isolated) always start a worker of their own.
+  std::optional<bool> persistent;
 };
 
 // The program an empty IsolationOptions::program stands for.

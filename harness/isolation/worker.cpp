@@ -1,10 +1,17 @@
 #include "harness/isolation/worker.h"
 
+#include <poll.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
 #include <fstream>
+#include <iostream>
 #include <stdexcept>
+#include <thread>
 
 #include "harness/backends/catalog.h"
+#include "harness/backends/context_reuse.h"
 #include "harness/builtins/builtin_readback.h"
 #include "harness/builtins/readback_file.h"
 #include "harness/case/load_case.h"
@@ -43,7 +50,13 @@ RenderResult render(Backend& backend, const Scene& scene, const WorkerRequest& r
 
 // The built-in state probe's side of the protocol: builtins.txt and info.txt.
 int probe_builtin_state(const Scene& scene, const std::string& dir) {
+  // In a fresh context, even in a serving worker: a kept context was seen to give another
+  // gl_ModelViewProjectionMatrixInverse (projection/ortho after other cases; Mesa derives it
+  // lazily), and the probe reads exactly such derived state (docs/workers.md).
+  const bool kept = contexts_kept();
+  keep_contexts(false);
   const ReadbackOrFailure r = read_builtin_state(scene);
+  keep_contexts(kept);
   RenderResult info;
   info.failure = r.failure;
   if (r.readback) {
@@ -58,15 +71,13 @@ int probe_builtin_state(const Scene& scene, const std::string& dir) {
   return info.failure->kind == RenderFailure::Kind::not_supported ? kNotSupported : kFailed;
 }
 
-}  // namespace
-
-int worker_main(const std::vector<std::string>& args) {
-  if (!die_with_parent()) return kFailed;
-  WorkerRequest request;
+// One request, start to end: make the backend, load the case, render and leave the files.
+// `limit_memory`: set RLIMIT_AS once the case is loaded, as a one-shot worker does (a serving
+// worker set it when it started).
+int handle_request(const WorkerRequest& request, bool limit_memory) {
   LoadedCase loaded;
   std::unique_ptr<Backend> backend;
   try {
-    request = parse_worker_arguments(args);
     BackendRequest wanted{request.backend, request.softpipe_coverage ? CoverageProfile::softpipe()
                                                                      : CoverageProfile::llvmpipe()};
     wanted.egl_device = request.egl_device;
@@ -79,7 +90,7 @@ int worker_main(const std::vector<std::string>& args) {
   }
   apply_size(loaded.scene, request.size);
   try {
-    limit_own_address_space(request.address_space_mib);  // before Mesa is loaded
+    if (limit_memory) limit_own_address_space(request.address_space_mib);  // before Mesa
     const std::string dir = request.result_dir;
     if (request.builtin_state) return probe_builtin_state(loaded.scene, dir);
     std::vector<double> timed_seconds;
@@ -97,6 +108,55 @@ int worker_main(const std::vector<std::string>& args) {
     std::fprintf(stderr, "glconform worker: %s\n", e.what());
     return kFailed;
   }
+}
+
+// A serving worker ends when its parent does, even mid-render (an endless shader): a thread
+// waits for the request socket's other end to close. PR_SET_PDEATHSIG cannot be used here: it
+// fires when the parent's thread that started the worker ends, and a worker outlives the thread
+// that first needed it (docs/workers.md).
+void end_with_parent() {
+  std::thread([] {
+    pollfd watched{0, POLLRDHUP, 0};
+    while (poll(&watched, 1, -1) < 0 && errno == EINTR) {
+    }
+    _exit(kFailed);
+  }).detach();
+}
+
+// The serving loop: one request a line on stdin, one answer a request on kWorkerAnswerFd.
+int serve(long address_space_mib) {
+  limit_own_address_space(address_space_mib);  // before Mesa is loaded
+  end_with_parent();
+  keep_contexts(true);  // a GL context serves render after render (context_reuse.h)
+  std::string line;
+  while (std::getline(std::cin, line)) {
+    int code = kBadInput;
+    try {
+      code = handle_request(parse_request_line(line), false);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "glconform worker: %s\n", e.what());
+    }
+    std::fflush(stdout);
+    const std::string answer = answer_line(code);
+    if (write(kWorkerAnswerFd, answer.data(), answer.size()) != static_cast<ssize_t>(answer.size()))
+      return kFailed;
+  }
+  return kOk;
+}
+
+}  // namespace
+
+int worker_main(const std::vector<std::string>& args) {
+  WorkerRequest request;
+  try {
+    if (const std::optional<long> mib = parse_serve_arguments(args)) return serve(*mib);
+    if (!die_with_parent()) return kFailed;
+    request = parse_worker_arguments(args);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "glconform worker: %s\n", e.what());
+    return kBadInput;
+  }
+  return handle_request(request, true);
 }
 
 }  // namespace glc

@@ -9,9 +9,11 @@
 
 namespace glc {
 
-// `args` follow the word `worker`. Exit 0 when the render (every render) succeeded; 1 when one
-// failed (described in info.txt); 2 for bad arguments or a bad case (on stderr); 3 when the
-// backend cannot render here (not_supported, in info.txt).
+// `args` follow the word `worker`. With `--serve --address-space-mib N` the worker serves one
+// request a line until stdin ends (worker_request.h), answering each with the code below. Exit 0
+// when the render (every render) succeeded; 1 when one failed (described in info.txt); 2 for bad
+// arguments or a bad case (on stderr); 3 when the backend cannot render here (not_supported, in
+// info.txt).
 int worker_main(const std::vector<std::string>& args);
 
 }  // namespace glc

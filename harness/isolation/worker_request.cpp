@@ -105,4 +105,63 @@ WorkerRequest parse_worker_arguments(const std::vector<std::string>& args) {
   return r;
 }
 
+std::vector<std::string> serve_arguments(long address_space_mib) {
+  return {"--serve", "--address-space-mib", std::to_string(address_space_mib)};
+}
+
+std::optional<long> parse_serve_arguments(const std::vector<std::string>& args) {
+  if (args.empty() || args.front() != "--serve") return std::nullopt;
+  if (args.size() != 3 || args[1] != "--address-space-mib")
+    throw std::invalid_argument("--serve expects --address-space-mib N and nothing else");
+  return positive(args[1], args[2]);
+}
+
+std::string request_line(const WorkerRequest& request) {
+  std::string line;
+  for (const std::string& a : worker_arguments(request)) {
+    if (!line.empty()) line += '\t';
+    for (const char c : a) {
+      if (c == '\\')
+        line += "\\\\";
+      else if (c == '\t')
+        line += "\\t";
+      else if (c == '\n')
+        line += "\\n";
+      else
+        line += c;
+    }
+  }
+  return line;
+}
+
+WorkerRequest parse_request_line(const std::string& line) {
+  std::vector<std::string> args(1);
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (c == '\t') {
+      args.emplace_back();
+    } else if (c != '\\') {
+      args.back() += c;
+    } else if (i + 1 < line.size() &&
+               (line[i + 1] == '\\' || line[i + 1] == 't' || line[i + 1] == 'n')) {
+      const char e = line[++i];
+      args.back() += e == 't' ? '\t' : e == 'n' ? '\n' : '\\';
+    } else {
+      throw std::invalid_argument("a request line's '\\' must be followed by \\, t or n");
+    }
+  }
+  return parse_worker_arguments(args);
+}
+
+std::string answer_line(int code) {
+  return "done " + std::to_string(code) + "\n";
+}
+
+std::optional<int> parse_answer_line(const std::string& line) {
+  if (!line.starts_with("done ")) return std::nullopt;
+  const std::optional<long> code = whole_number(line.substr(5));
+  if (!code || *code < 0 || *code > 255) return std::nullopt;
+  return static_cast<int>(*code);
+}
+
 }  // namespace glc

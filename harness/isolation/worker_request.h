@@ -11,6 +11,11 @@
 //                each draw (harness/builtins/readback_file.h), read in the backend's environment.
 // The arguments are built and parsed here only, so the child accepts exactly what the parent
 // passes.
+//
+// A persistent worker (docs/workers.md) is started as `PROGRAM worker --serve
+// --address-space-mib N` and reads one request a line on stdin: the same arguments, each
+// escaped (\\ \t \n) and separated by tabs. Once a request's files are in its DIR it answers
+// `done CODE` on file descriptor 3, CODE being what a one-shot worker would have exited with.
 #pragma once
 
 #include <optional>
@@ -38,6 +43,21 @@ std::vector<std::string> worker_arguments(const WorkerRequest& request);
 
 // The inverse of worker_arguments. Throws std::invalid_argument naming what is wrong.
 WorkerRequest parse_worker_arguments(const std::vector<std::string>& args);
+
+// The persistent worker's side: the arguments after `PROGRAM worker`, and the request lines.
+inline constexpr int kWorkerAnswerFd = 3;  // where a serving worker writes `done CODE`
+std::vector<std::string> serve_arguments(long address_space_mib);
+// Whether `args` (after `PROGRAM worker`) start a serving worker; its RLIMIT_AS in MiB if so.
+std::optional<long> parse_serve_arguments(const std::vector<std::string>& args);
+
+// One request as one line (no '\n' in it) and back; parse_request_line throws
+// std::invalid_argument as parse_worker_arguments does.
+std::string request_line(const WorkerRequest& request);
+WorkerRequest parse_request_line(const std::string& line);
+
+// "done 0\n"; parse_answer_line("done 0") -> 0, nullopt for anything else.
+std::string answer_line(int code);
+std::optional<int> parse_answer_line(const std::string& line);
 
 // "512x512" -> {512, 512}; each side a whole number in 1..8192, as a case's `size` is.
 // Throws std::invalid_argument naming `option`.
