@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <mutex>
 #include <set>
@@ -49,7 +50,12 @@ class Collector {
     const std::string outcome = worst_status(records);
     per_case_[index] = std::move(records);
     ++report_.cases_done;
-    publish();  // before the progress line, so a case reported done is in the report
+    // Before the progress line, so a case reported done is in the report, but at most once per
+    // kPublishInterval after the first case: each report holds every record so far, so one per
+    // case would make a run quadratic in its cases (docs/architecture.md "suite/").
+    if (report_.cases_done == 1 || !result.unwritten.empty() ||
+        std::chrono::steady_clock::now() - last_publish_ >= kPublishInterval)
+      publish();
     progress_.case_done(name, outcome);
   }
 
@@ -67,6 +73,7 @@ class Collector {
 
  private:
   void publish() {
+    last_publish_ = std::chrono::steady_clock::now();
     report_.elapsed_seconds = progress_.elapsed_seconds();
     report_.records.clear();
     for (const auto& records : per_case_)
@@ -108,6 +115,8 @@ class Collector {
   std::atomic<bool> stopped_{false};
   std::set<std::string> unwritten_paths_;
   std::set<std::string> written_;  // report files this run has written at least once
+  static constexpr std::chrono::milliseconds kPublishInterval{1000};
+  std::chrono::steady_clock::time_point last_publish_{};
 };
 
 }  // namespace

@@ -1,6 +1,7 @@
 // Runs a plan: -j N cases at a time, a progress line, and the reports (results.json,
-// report.html, JUnit) rewritten atomically after every case, so an interrupted run leaves a
-// valid partial report (marked incomplete). A file of the report that cannot be written (a
+// report.html, JUnit) rewritten atomically after the first case, then at most once a second
+// and at the end, so an interrupted run leaves a valid partial report (marked incomplete) at
+// most a second behind. A file of the report that cannot be written (a
 // report file or an image: a full disk) is named with its error on the progress stream, and
 // the run stops after the cases in flight; a report file this run never wrote is removed rather
 // than left from an earlier run.
