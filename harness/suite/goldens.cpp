@@ -32,8 +32,7 @@ std::vector<GoldenTarget> golden_targets(const LoadedCase& loaded, const std::st
   const Features f = loaded.scene.features();
   // Per-fragment lighting also lights a flat-shaded draw per fragment, with its colour varyings
   // flat (reference_impl/render.cpp), so a flat case has a golden of its own for it too.
-  if (f.lighting)
-    out.push_back({loaded.name, "reference-phong", base.string() + ".phong.png"});
+  if (f.lighting) out.push_back({loaded.name, "reference-phong", base.string() + ".phong.png"});
   return out;
 }
 
