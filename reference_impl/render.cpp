@@ -84,9 +84,12 @@ class DrawRenderer {
 
   void run() {
     transform_and_light();
-    // Flat quads are split along v1-v3 so both halves hold the provoking vertex v3.
-    const QuadDiagonal diagonal =
-        flat_ ? QuadDiagonal::v1_v3 : options_.coverage.smooth_quad_diagonal;
+    // Flat quads are split along v1-v3 so both halves hold the provoking vertex v3; the split
+    // follows the shade model whether the draw is lit per vertex or per fragment (the
+    // rasterizer's flat state, not the shading, chooses it).
+    const QuadDiagonal diagonal = draw_.state.shade_model == ShadeModel::flat
+                                      ? QuadDiagonal::v1_v3
+                                      : options_.coverage.smooth_quad_diagonal;
     for (const AssembledTriangle& t : assemble(draw_.primitive, int(eye_.size()), diagonal))
       draw(t);
     edges_.mark(options_.coverage, fb_.width, fb_.height, fb_.edge, fast_.has_value());

@@ -87,6 +87,9 @@ expect:
     - {expected: egl, actual: egl@arrays, threshold: 0, edge: 0}
     - {expected: egl, actual: egl@vbo, threshold: 0, edge: 0}
     - {expected: egl, actual: egl@display_list, threshold: 0, edge: 0}
+    # The flat quads lit per fragment: split along v1-v3 as under fixed function (spec 3.5.1
+    # leaves the split open; llvmpipe's follows the shade model, not the shading).
+    - {expected: reference-phong, actual: glsl-phong}
   probes:
     - region: [0, 30, 95, 33]
       rgba: [0, 0, 0, 0]
