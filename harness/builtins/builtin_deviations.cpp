@@ -77,7 +77,32 @@ bool color_material_not_reapplied(const BuiltinMember& member, const Scene& scen
   return spec.value != stale.value;
 }
 
-constexpr std::array<BuiltinDeviation, 3> kDeviations = {{
+// Mesa's gl_FrontLightProduct[i] and gl_BackLightProduct[i] hold the product of the light's and
+// the material's red, green and blue, and the material's alpha where GLSL's a_cm * a_cli (and
+// d_cm * d_cli, s_cm * s_cli) multiplies the alphas too: they differ when the light's alpha is
+// not 1 (and the material's is not 0).
+bool light_product_alpha_is_materials(const BuiltinMember& member, const Scene& scene,
+                                      std::size_t draw) {
+  using Q = BuiltinQuantity;
+  BuiltinMember material = member;
+  switch (member.quantity) {
+    case Q::light_product_ambient:
+      material.quantity = Q::material_ambient;
+      break;
+    case Q::light_product_diffuse:
+      material.quantity = Q::material_diffuse;
+      break;
+    case Q::light_product_specular:
+      material.quantity = Q::material_specular;
+      break;
+    default:
+      return false;
+  }
+  const Draw& d = scene.draws[draw];
+  return expected_member(member, d).value.a != expected_member(material, d).value.a;
+}
+
+constexpr std::array<BuiltinDeviation, 4> kDeviations = {{
     {.id = "mesa-half-vector-default-position",
      .reason =
          "gl_LightSource[i].halfVector reads (0, 0, 0, 0) while the light has kept its initial "
@@ -112,6 +137,19 @@ constexpr std::array<BuiltinDeviation, 3> kDeviations = {{
          "src/mesa/vbo/vbo_exec_api.c) the colour is lost is not established",
      .case_file = "builtins/color_material_unchanged_color.yaml",
      .applies = color_material_not_reapplied},
+    {.id = "mesa-light-product-alpha",
+     .reason = "the alpha of gl_FrontLightProduct[i] and gl_BackLightProduct[i] (ambient, diffuse, "
+               "specular) is the material's alpha, not the product of the material's and the "
+               "light's alphas that GLSL's a_cm * a_cli gives; red, green and blue are the "
+               "products",
+     .evidence = "GLSL 1.20 7.5 (gl_LightProducts: ambient = Acm * Acli, diffuse = Dcm * Dcli, "
+                 "specular = Scm * Scli); found by glconform explore (seed 1, scenes 4, 6 and 12) "
+                 "and measured by the probe on Mesa 22.3.6 llvmpipe: a light ambient of alpha 0 "
+                 "reads alpha 1 with a material alpha of 1; Mesa "
+                 "src/mesa/program/prog_statevars.c, STATE_LIGHTPROD: value[3] = the material "
+                 "attribute's alpha",
+     .case_file = "builtins/light_product_alpha.yaml",
+     .applies = light_product_alpha_is_materials},
 }};
 
 }  // namespace
