@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "harness/compare/heatmap.h"
 #include "harness/explore/scene_file.h"
@@ -65,6 +66,60 @@ std::string finding_header(const Finding& f, const ExploreOptions& options) {
   return h;
 }
 
+namespace {
+
+struct Family {
+  Signature signature{};             // family_of() of its findings' signatures
+  std::vector<std::string> pairs{};  // each finding's pair, in finding order
+  long hits = 0;
+  std::string known{};  // the first finding's recorded deviation, if any
+  std::vector<std::string> files{};
+};
+
+// The findings grouped by family_of(): one bug seen through several submit paths once.
+std::vector<Family> families(const std::vector<Finding>& findings) {
+  std::vector<Family> out;
+  std::map<Signature, std::size_t> at;
+  for (const Finding& f : findings) {
+    const Signature family = family_of(f.signature);
+    auto [it, fresh] = at.emplace(family, out.size());
+    if (fresh) out.push_back({family, {}, 0, f.known, {}});
+    Family& g = out[it->second];
+    g.pairs.push_back(f.signature.pair);
+    g.hits += f.hits;
+    if (g.known.empty()) g.known = f.known;
+    if (!f.file.empty()) g.files.push_back(f.file);
+  }
+  return out;
+}
+
+std::string joined(const std::vector<std::string>& texts) {
+  std::string out;
+  for (const std::string& t : texts) out += (out.empty() ? "" : ", ") + t;
+  return out;
+}
+
+std::string families_section(const std::vector<Finding>& findings) {
+  const std::vector<Family> groups = families(findings);
+  std::string md =
+      "## Families\n\nThe findings below grouped by kind and needed keys across the "
+      "submit paths of a backend: " +
+      std::to_string(groups.size()) + " families of " + std::to_string(findings.size()) +
+      " findings.\n\n| family | pairs | scenes | known deviation | first case |\n"
+      "|---|---|---|---|---|\n";
+  for (const Family& g : groups)
+    md += "| " + g.signature.text() + " | " + joined(g.pairs) + " | " + std::to_string(g.hits) +
+          " | " + (g.known.empty() ? "" : g.known.substr(0, g.known.find(':'))) + " | " +
+          (g.files.empty() ? "" : "[" + g.files.front() + "](" + g.files.front() + ")") + " |\n";
+  return md + "\n";
+}
+
+}  // namespace
+
+std::size_t family_count(const std::vector<Finding>& findings) {
+  return families(findings).size();
+}
+
 std::string write_explore_report(ExploreResult& result, const ExploreOptions& options) {
   const fs::path out(options.out_dir);
   fs::create_directories(out / "findings" / "known");
@@ -108,7 +163,7 @@ std::string write_explore_report(ExploreResult& result, const ExploreOptions& op
           " | " + (f.known.empty() ? "" : f.known.substr(0, f.known.find(':'))) + " | [" + f.file +
           "](" + f.file + ") |\n";
   }
-  md += "\n";
+  md += "\n" + families_section(result.findings);
   n = 0;
   for (const Finding& f : result.findings) {
     ++n;
@@ -151,12 +206,13 @@ std::string explore_summary(const ExploreResult& result) {
   char buf[400];
   std::snprintf(
       buf, sizeof buf,
-      "%ld scenes, %ld comparisons in %.0f s (%.1f/s), %ld hits, %zu findings (%ld "
-      "new, %ld known deviations), %ld scenes refused, %ld not judged (non-convex), coverage "
-      "%zu/%zu\n",
+      "%ld scenes, %ld comparisons in %.0f s (%.1f/s), %ld hits, %zu findings in %zu families "
+      "across submit paths (%ld new, %ld known deviations), %ld scenes refused, %ld not judged "
+      "(non-convex), coverage %zu/%zu\n",
       s.scenes, s.comparisons, s.seconds, s.comparisons / std::max(s.seconds, 1e-3), s.hits,
-      result.findings.size(), static_cast<long>(result.findings.size()) - known, known,
-      s.invalid_scenes, s.open_scenes, s.coverage_reached, s.coverage_total);
+      result.findings.size(), family_count(result.findings),
+      static_cast<long>(result.findings.size()) - known, known, s.invalid_scenes, s.open_scenes,
+      s.coverage_reached, s.coverage_total);
   std::string out = buf;
   for (const Finding& f : result.findings)
     out += "  " + std::string(f.known.empty() ? "new   " : "known ") + std::to_string(f.hits) +

@@ -21,4 +21,7 @@ std::string write_explore_report(ExploreResult& result, const ExploreOptions& op
 // The terminal summary: totals and one line per finding.
 std::string explore_summary(const ExploreResult& result);
 
+// How many families (signature.h family_of) the findings fall into.
+std::size_t family_count(const std::vector<Finding>& findings);
+
 }  // namespace glc

@@ -1,6 +1,7 @@
 #include "harness/explore/explore.h"
 
 #include <filesystem>
+#include <set>
 
 #include <catch2/catch.hpp>
 
@@ -11,6 +12,7 @@
 #include "harness/explore/planted_oracle_test.h"
 #include "harness/explore/rng.h"
 #include "harness/explore/scene_file.h"
+#include "harness/explore/signature.h"
 
 namespace glc {
 namespace {
@@ -102,6 +104,23 @@ TEST_CASE("a finding's header says what differs, where and what it needs") {
   CHECK(h.find("expected (201, 201, 201, 255)") != std::string::npos);
   CHECK(h.find("actual (10, 10, 10, 255)") != std::string::npos);
   CHECK(h.find("Needs: enable=lighting, shade_model=flat") != std::string::npos);
+}
+
+TEST_CASE("one disagreement seen through several submit paths is one family") {
+  const std::set<std::string> keys = {"enable=lighting", "lights.position"};
+  const Signature immediate{"reference vs osmesa", "image", keys};
+  const Signature vbo{"reference vs osmesa@vbo", "image", keys};
+  const Signature softpipe{"reference[softpipe] vs osmesa-softpipe@display_list", "image", keys};
+  CHECK(family_of(vbo) == immediate);
+  CHECK(family_of(immediate) == immediate);
+  CHECK(family_of(softpipe).pair == "reference[softpipe] vs osmesa-softpipe");
+  CHECK(family_of(Signature{"reference vs osmesa@vbo", "image", {"enable=lighting"}}) != immediate);
+  CHECK(family_of(Signature{"reference vs egl@arrays", "image", keys}) != immediate);
+  std::vector<Finding> findings(3);
+  findings[0].signature = immediate;
+  findings[1].signature = vbo;
+  findings[2].signature = softpipe;
+  CHECK(family_count(findings) == 2);
 }
 
 }  // namespace

@@ -91,6 +91,20 @@ std::set<std::string> state_keys(const CaseNode& doc) {
   return out;
 }
 
+Signature family_of(const Signature& signature) {
+  Signature family = signature;
+  std::string pair;
+  for (std::size_t i = 0; i < signature.pair.size(); ++i) {
+    if (signature.pair[i] != '@') {
+      pair += signature.pair[i];
+      continue;
+    }
+    while (i + 1 < signature.pair.size() && signature.pair[i + 1] != ' ') ++i;  // the path
+  }
+  family.pair = pair;
+  return family;
+}
+
 std::string Signature::text() const {
   std::string out = pair + ", " + kind + ":";
   bool first = true;

@@ -25,6 +25,11 @@ struct Signature {
   auto operator<=>(const Signature&) const = default;
 };
 
+// One bug as seen through the submit paths of a backend: a signature with the paths dropped from
+// its pair ("reference vs osmesa@vbo" -> "reference vs osmesa"), so the same disagreement on
+// osmesa, osmesa@arrays, osmesa@vbo and osmesa@display_list is one family in the report.
+Signature family_of(const Signature& signature);
+
 // The state keys and geometry of a case tree (Signature::keys).
 std::set<std::string> state_keys(const CaseNode& doc);
 
