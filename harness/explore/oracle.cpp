@@ -5,28 +5,11 @@
 #include "harness/backends/catalog.h"
 #include "harness/builtins/builtin_check.h"
 #include "harness/isolation/isolated_render.h"
+#include "harness/isolation/render_info.h"
 #include "harness/report/stats_text.h"
 
 namespace glc {
 namespace {
-
-const char* kind_name(RenderFailure::Kind k) {
-  switch (k) {
-    case RenderFailure::Kind::not_supported:
-      return "not supported";
-    case RenderFailure::Kind::gl_error:
-      return "GL error";
-    case RenderFailure::Kind::compile_error:
-      return "compile error";
-    case RenderFailure::Kind::crash:
-      return "crash";
-    case RenderFailure::Kind::timeout:
-      return "timeout";
-    case RenderFailure::Kind::other:
-      return "error";
-  }
-  return "error";
-}
 
 RenderResult render_one(const LoadedCase& loaded, const RenderVariant& v) {
   if (needs_isolation(v.backend)) return render_variant(loaded, v);
@@ -49,7 +32,7 @@ std::optional<Disagreement> judge_builtin(const LoadedCase& loaded, const CheckP
   d.pair = pair;
   if (r.failure) {
     if (r.failure->kind == RenderFailure::Kind::not_supported) return std::nullopt;
-    d.kind = std::string("builtin-state ") + kind_name(r.failure->kind);
+    d.kind = std::string("builtin-state ") + failure_kind_text(r.failure->kind);
     d.summary = r.failure->message;
     return d;
   }
@@ -134,7 +117,8 @@ std::vector<std::optional<Disagreement>> RenderingOracle::judge(
       Disagreement d;
       d.pair = pair;
       const RenderResult& failed = e.failure ? e : a;
-      d.kind = std::string(e.failure ? "expected " : "actual ") + kind_name(failed.failure->kind);
+      d.kind = std::string(e.failure ? "expected " : "actual ") +
+               failure_kind_text(failed.failure->kind);
       d.summary = failed.failure->message;
       out.push_back(std::move(d));
     } else {

@@ -45,6 +45,24 @@ const char* failure_kind_name(Kind kind) {
   return "other";
 }
 
+const char* failure_kind_text(Kind kind) {
+  switch (kind) {
+    case Kind::not_supported:
+      return "not supported";
+    case Kind::gl_error:
+      return "GL error";
+    case Kind::compile_error:
+      return "compile error";
+    case Kind::crash:
+      return "crash";
+    case Kind::timeout:
+      return "timeout";
+    case Kind::other:
+      return "error";
+  }
+  return "error";
+}
+
 void write_render_info(const std::string& path, const RenderResult& result) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out << "status " << (result.failure ? failure_kind_name(result.failure->kind) : "ok") << "\n"

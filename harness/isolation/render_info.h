@@ -17,6 +17,9 @@
 namespace glc {
 
 const char* failure_kind_name(RenderFailure::Kind kind);  // "gl_error", ...
+// The kind in a report's words: "not supported", "GL error", "compile error", "crash",
+// "timeout", "error".
+const char* failure_kind_text(RenderFailure::Kind kind);
 
 // Writes everything of `result` except the image. Throws std::runtime_error when it cannot.
 void write_render_info(const std::string& path, const RenderResult& result);

@@ -16,6 +16,7 @@
 #include "harness/compare/probes.h"
 #include "harness/image/png_io.h"
 #include "harness/isolation/render_case.h"
+#include "harness/isolation/render_info.h"
 #include "harness/report/feature_labels.h"
 #include "harness/report/stats_text.h"
 
@@ -35,24 +36,6 @@ std::string file_stem(const RenderVariant& v) {
   for (char& c : stem)
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '.' && c != '_') c = '_';
   return stem;
-}
-
-const char* kind_name(RenderFailure::Kind k) {
-  switch (k) {
-    case RenderFailure::Kind::not_supported:
-      return "not supported";
-    case RenderFailure::Kind::gl_error:
-      return "GL error";
-    case RenderFailure::Kind::compile_error:
-      return "compile error";
-    case RenderFailure::Kind::crash:
-      return "crash";
-    case RenderFailure::Kind::timeout:
-      return "timeout";
-    case RenderFailure::Kind::other:
-      return "error";
-  }
-  return "error";
 }
 
 Status failure_status(RenderFailure::Kind k) {
@@ -86,7 +69,7 @@ Rendered render_and_save(const LoadedCase& c, const RenderVariant& v, const fs::
   r.info = {v.label(), r.result.renderer, r.result.version, r.result.seconds, {}, {}};
   if (r.result.failure) {
     r.info.failure =
-        std::string(kind_name(r.result.failure->kind)) + ": " + r.result.failure->message;
+        std::string(failure_kind_text(r.result.failure->kind)) + ": " + r.result.failure->message;
     return r;
   }
   const fs::path rel = fs::path("images") / c.name / (file_stem(v) + ".png");
@@ -281,8 +264,8 @@ ComparisonRecord judge_builtin_state(const PlannedCase& planned) {
   const ReadbackOrFailure r = probe_builtin_state(planned.loaded);
   if (r.failure) {
     rec.status = failure_status(r.failure->kind);
-    rec.message =
-        std::string("builtin-state ") + kind_name(r.failure->kind) + ": " + r.failure->message;
+    rec.message = std::string("builtin-state ") + failure_kind_text(r.failure->kind) + ": " +
+                  r.failure->message;
     rec.actual.failure = rec.message;
     return rec;
   }
