@@ -89,6 +89,19 @@ TEST_CASE("bench --size overrides the case's framebuffer size") {
   CHECK(row[3] == "16");
 }
 
+TEST_CASE("bench times a submit-path variant against the reference of its shading") {
+  const fs::path dir = fresh_dir("bench-submit");
+  write_text(dir / "tiny.yaml", sphere_case());
+  const CommandResult r =
+      run_glconform("bench " + (dir / "tiny.yaml").string() +
+                    " --backends reference,osmesa@vbo --repeat 1 --out " + (dir / "out").string());
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  const std::vector<std::string> rows = lines_of(read_text(dir / "out" / "bench.csv"));
+  REQUIRE(rows.size() == 3);
+  CHECK(leading_fields(rows[2])[1] == "osmesa@vbo");
+}
+
 TEST_CASE("bench without cases sweeps the built-in set and keeps its files") {
   const fs::path dir = fresh_dir("bench-builtin");
   const CommandResult r =
@@ -114,6 +127,7 @@ TEST_CASE("bench refuses bad input with exit 2 and writes nothing") {
   };
   const Bad bad[] = {
       {good + " --backends reference,osmesaa", "unknown backend 'osmesaa'"},
+      {good + " --backends osmesa@immediate", "unknown backend 'osmesa@immediate'"},
       {good + " --repeat 0", "--repeat must be a whole number >= 1"},
       {good + " --size 512", "--size must be WxH"},
       {good + " --size 9000x10", "--size must be WxH"},

@@ -12,11 +12,14 @@
 namespace glc {
 namespace {
 
-// Only the nine built-in names: a user's glsl:VERT,FRAG pair has no double reference of its own
-// shading to measure accuracy against, so it is graded, not benchmarked.
+// The built-in names and their submit-path variants (osmesa@vbo, ...): a user's glsl:VERT,FRAG
+// pair has no double reference of its own shading to measure accuracy against, so it is graded,
+// not benchmarked.
 void check_backend(const std::string& name) {
   const auto& names = known_backend_names();
-  if (std::find(names.begin(), names.end(), name) == names.end())
+  const auto& variants = submit_variant_names();
+  if (std::find(names.begin(), names.end(), name) == names.end() &&
+      std::find(variants.begin(), variants.end(), name) == variants.end())
     throw std::invalid_argument("unknown backend '" + name + "' (known: " + known_backend_list() +
                                 ")");
 }
