@@ -11,6 +11,7 @@
 
 #include "harness/backends/mesa_backends.h"
 #include "harness/backends/reference_backend.h"
+#include "harness/backends/test_images.h"
 #include "harness/backends/test_scenes.h"
 
 namespace glc {
@@ -19,29 +20,9 @@ namespace {
 using testing::lit_sphere_scene;
 using testing::quad_scene;
 
-struct Difference {
-  int max = 0;
-  int pixels = 0;  // pixels with any channel differing
-};
-
-Difference difference(const Image& a, const Image& b) {
-  Difference d;
-  for (std::size_t p = 0; p < a.rgba8.size() / 4; ++p) {
-    int here = 0;
-    for (int c = 0; c < 4; ++c)
-      here = std::max(here, std::abs(a.rgba8[p * 4 + c] - b.rgba8[p * 4 + c]));
-    d.max = std::max(d.max, here);
-    d.pixels += here > 0;
-  }
-  return d;
-}
-
-Image rendered(Backend& backend, const Scene& scene) {
-  RenderResult r = backend.render(scene);
-  INFO(backend.name() << ": " << (r.failure ? r.failure->message : std::string("ok")));
-  REQUIRE(r.image.has_value());
-  return *r.image;
-}
+using testing::difference;
+using testing::Difference;
+using testing::rendered;
 
 // One draw per primitive type (spec 2.6.1) in a 3 x 2 grid, each vertex with its own colour and
 // a tilted normal, lit by one directional light with colour material on the ambient and
