@@ -30,14 +30,16 @@ std::vector<char*> c_strings(std::vector<std::string>& strings) {
   return out;
 }
 
-// waitpid with a deadline: the wait status, or nullopt once the child was killed for running
-// past it. Polls with a growing pause, so short renders are collected within a fraction of a
+}  // namespace
+
+// Polls with a growing pause, so short renders are collected within a fraction of a
 // millisecond and long ones cost little.
-std::optional<int> wait_with_deadline(pid_t pid, double timeout_seconds) {
+int wait_or_kill(pid_t pid, double timeout_seconds, bool& killed) {
   const auto deadline =
       std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_seconds);
   auto pause = std::chrono::microseconds(200);
   int status = 0;
+  killed = false;
   for (;;) {
     const pid_t done = waitpid(pid, &status, WNOHANG);
     if (done == pid || (done < 0 && errno != EINTR)) return status;
@@ -46,12 +48,11 @@ std::optional<int> wait_with_deadline(pid_t pid, double timeout_seconds) {
     pause = std::min(pause * 2, std::chrono::microseconds(10000));
   }
   kill(pid, SIGKILL);
+  killed = true;
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
-  return std::nullopt;
+  return status;
 }
-
-}  // namespace
 
 TempDir::TempDir(const std::string& prefix) {
   const char* tmp = std::getenv("TMPDIR");
@@ -83,7 +84,9 @@ ChildOutcome run_child(std::vector<std::string> args, std::vector<std::string> e
     outcome.start_error = "cannot start " + args[0] + ": " + std::strerror(rc);
     return outcome;
   }
-  outcome.wait_status = wait_with_deadline(pid, timeout_seconds);
+  bool killed = false;
+  const int status = wait_or_kill(pid, timeout_seconds, killed);
+  if (!killed) outcome.wait_status = status;
   outcome.stderr_text = read_text_file(err);
   return outcome;
 }

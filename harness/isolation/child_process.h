@@ -2,6 +2,8 @@
 // the timing children of `glconform bench` share. POSIX only (posix_spawn, waitpid, RLIMIT_AS).
 #pragma once
 
+#include <sys/types.h>
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,6 +33,10 @@ struct ChildOutcome {
 // `dir`, and waits at most `timeout_seconds` before killing it (SIGKILL).
 ChildOutcome run_child(std::vector<std::string> args, std::vector<std::string> env,
                        const std::string& dir, double timeout_seconds);
+
+// Waits for `pid` at most `timeout_seconds`, then kills it (SIGKILL) and reaps it; the wait
+// status either way. `killed` says whether the deadline passed.
+int wait_or_kill(pid_t pid, double timeout_seconds, bool& killed);
 
 // "killed by signal 11 (Segmentation fault)" for a wait status that ended in a signal.
 std::string signal_text(int wait_status);

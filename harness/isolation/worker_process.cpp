@@ -17,6 +17,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "harness/isolation/child_process.h"
 #include "harness/isolation/worker_request.h"
 
 namespace glc {
@@ -44,18 +45,8 @@ int milliseconds_until(Clock::time_point t) {
 
 // waitpid until `patience` has passed, then SIGKILL and waitpid; the wait status.
 int reap(pid_t pid, std::chrono::milliseconds patience) {
-  const auto deadline = Clock::now() + patience;
-  int status = 0;
-  for (;;) {
-    const pid_t done = waitpid(pid, &status, WNOHANG);
-    if (done == pid || (done < 0 && errno != EINTR)) return status;
-    if (Clock::now() >= deadline) break;
-    usleep(500);
-  }
-  kill(pid, SIGKILL);
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  return status;
+  bool killed = false;
+  return wait_or_kill(pid, std::chrono::duration<double>(patience).count(), killed);
 }
 
 }  // namespace
