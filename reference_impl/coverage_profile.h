@@ -21,7 +21,10 @@ struct CoverageProfile {
   // The split of a smooth-shaded quad (spec 3.5.1 allows any). Flat-shaded quads are always split
   // along v1-v3, which keeps the provoking vertex v3 in both halves. Measured on Mesa 22.3 with
   // random-coloured convex quads: llvmpipe splits smooth quads along v0-v2 (1,145 of 4,096
-  // pixels differ by up to 145 LSB under v1-v3, none under v0-v2), softpipe along v1-v3.
+  // pixels differ by up to 145 LSB under v1-v3, none under v0-v2), softpipe along v1-v3. That is
+  // llvmpipe's split from glBegin/glEnd and glDrawArrays; from glDrawElements and display lists
+  // it splits along v1-v3, so the reference modelling those paths sets v1-v3 here (the catalog
+  // names the split per driver and path, docs/mesa-notes.md "Submit paths").
   QuadDiagonal smooth_quad_diagonal = QuadDiagonal::v0_v2;
 
   static CoverageProfile llvmpipe() { return {}; }

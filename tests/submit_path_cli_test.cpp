@@ -31,8 +31,9 @@ TEST_CASE("submit paths: render and run take BACKEND@PATH, and paths agree with 
   INFO(run.output);
   CHECK(run.exit_code == 0);
   CHECK_THAT(run.output, Catch::Contains("osmesa vs osmesa@vbo"));
-  CHECK_THAT(run.output, Catch::Contains("reference vs osmesa@display_list"));
+  CHECK_THAT(run.output, Catch::Contains("reference[quads v1-v3] vs osmesa@display_list"));
   CHECK(fs::exists(dir / "out/images/demo/sphere/osmesa_vbo.png"));
+  CHECK(fs::exists(dir / "out/images/demo/sphere/reference.quads-v1-v3.png"));
 }
 
 TEST_CASE("submit paths: a bad path or a backend that takes none is bad input, exit 2") {

@@ -1,13 +1,14 @@
-# Proves smooth QUADS with per-vertex colours under lighting on the submit paths whose split
-# the reference models. Spec 3.5.1 lets a polygon of more than three vertices take any convex
-# combination of its vertices' colours, so the diagonal is the driver's: softpipe splits along
-# v1-v3 on every path; llvmpipe along v0-v2 from glBegin/glEnd and glDrawArrays, but along v1-v3
-# from glDrawElements and display lists (osmesa@vbo, osmesa@display_list, egl@vbo,
-# egl@display_list: 553 of 6,144 pixels over 1 LSB, 68 LSB at most, against the llvmpipe
-# reference). The reference has one split per driver (reference_impl/coverage_profile.h), so
-# those four are not compared here; harness/backends/gl_submit_test.cpp "smooth quads" checks
-# their split (docs/mesa-notes.md "Rasterization conventions").
-description: Smooth lit QUADS with per-vertex colours on the paths whose quad split is modelled.
+# Proves smooth QUADS with per-vertex colours under lighting on every submit path. Spec 3.5.1
+# lets a polygon of more than three vertices take any convex combination of its vertices'
+# colours, so the diagonal is the driver's: softpipe splits along v1-v3 on every path; llvmpipe
+# along v0-v2 from glBegin/glEnd and glDrawArrays, but along v1-v3 from glDrawElements and
+# display lists (osmesa@vbo, osmesa@display_list, egl@vbo, egl@display_list: 553 of 6,144
+# pixels over 1 LSB, 68 LSB at most, against a reference split along v0-v2). The reference that
+# models a backend splits as its driver does on its path (harness/backends/catalog.h
+# modelled_quad_diagonals: reference[quads v1-v3] for those four), so every path is compared
+# here; harness/backends/gl_submit_test.cpp "smooth quads" checks the drivers' split
+# (docs/mesa-notes.md "Submit paths").
+description: Smooth lit QUADS with per-vertex colours on every submit path.
 size: [96, 64]
 lights:
   - index: 0
@@ -31,6 +32,10 @@ expect:
   compare:
     - {expected: reference, actual: osmesa@arrays}
     - {expected: reference, actual: egl@arrays}
+    - {expected: reference, actual: osmesa@vbo}
+    - {expected: reference, actual: osmesa@display_list}
+    - {expected: reference, actual: egl@vbo}
+    - {expected: reference, actual: egl@display_list}
     - {expected: osmesa, actual: osmesa@arrays, threshold: 0, edge: 0}
     - {expected: reference, actual: osmesa-softpipe@arrays}
     - {expected: reference, actual: osmesa-softpipe@vbo}

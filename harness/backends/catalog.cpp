@@ -90,6 +90,7 @@ const std::vector<CatalogRow> kRows = {
      .capabilities = {"fixed-function"},
      .modelled_by = "reference",
      .modelled_with_softpipe_coverage = true,
+     .modelled_quad_diagonals = kSoftpipeQuadDiagonals,
      .default_comparison = D::every_case,
      .default_order = 4,
      .make = make_osmesa_softpipe},
@@ -146,6 +147,12 @@ const std::vector<CatalogRow> kRows = {
      .modelled_by = "reference",
      .make = make_user_glsl},
 };
+
+// modelled_quad_diagonals is indexed by SubmitPath.
+static_assert(kSubmitPaths[0].path == SubmitPath::immediate &&
+              kSubmitPaths[1].path == SubmitPath::arrays &&
+              kSubmitPaths[2].path == SubmitPath::vbo &&
+              kSubmitPaths[3].path == SubmitPath::display_list);
 
 bool has(const CatalogRow& row, std::string_view capability) {
   return std::find(row.capabilities.begin(), row.capabilities.end(), capability) !=
@@ -263,8 +270,11 @@ std::vector<std::pair<std::string, std::string>> BackendCatalog::default_compari
 
 ModellingReference BackendCatalog::modelling_reference(std::string_view backend) const {
   const CatalogRow* row = find(backend);
-  if (!row || row->modelled_by.empty()) return {std::string(backend), false};
-  return {std::string(row->modelled_by), row->modelled_with_softpipe_coverage};
+  if (!row || row->modelled_by.empty()) return {std::string(backend), false, QuadDiagonal::v0_v2};
+  const std::optional<SubmitName> n = parse_submit_name(backend);
+  const SubmitPath path = n && row->submit_paths ? n->path : SubmitPath::immediate;
+  return {std::string(row->modelled_by), row->modelled_with_softpipe_coverage,
+          row->modelled_quad_diagonals[static_cast<std::size_t>(path)]};
 }
 
 const BackendCatalog& builtin_backends() {

@@ -4,6 +4,7 @@
 // plus its implementation (docs/architecture.md "backends/").
 #pragma once
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -20,6 +21,16 @@ enum class BackendKind { reference, mesa_fixed_function, glsl };
 
 // When a case that states no `expect.compare` compares a row with the reference that models it.
 enum class DefaultComparison { never, every_case, reflection_cases };
+
+// The diagonal along which a driver splits a smooth-shaded quad, per submit path (indexed by
+// SubmitPath: immediate, arrays, vbo, display_list), measured in docs/mesa-notes.md "Submit
+// paths": llvmpipe along v0-v2 from glBegin/glEnd and glDrawArrays, along v1-v3 from
+// glDrawElements and display lists; softpipe along v1-v3 on every path.
+using QuadDiagonalPerPath = std::array<QuadDiagonal, std::size(kSubmitPaths)>;
+inline constexpr QuadDiagonalPerPath kLlvmpipeQuadDiagonals = {
+    QuadDiagonal::v0_v2, QuadDiagonal::v0_v2, QuadDiagonal::v1_v3, QuadDiagonal::v1_v3};
+inline constexpr QuadDiagonalPerPath kSoftpipeQuadDiagonals = {
+    QuadDiagonal::v1_v3, QuadDiagonal::v1_v3, QuadDiagonal::v1_v3, QuadDiagonal::v1_v3};
 
 // What a row's factory is given: the name as written (glsl:VERT,FRAG carries its files), the
 // coverage profile for a reference, the EGL device for egl.
@@ -65,16 +76,21 @@ struct CatalogRow {
   std::vector<std::string_view> capabilities{};  // of kCapabilities, what a case may require
   std::string_view modelled_by{};                // the reference variant it is compared with
   bool modelled_with_softpipe_coverage = false;  // that reference uses softpipe's coverage
+  // The split of smooth quads that reference uses on each submit path (the row's driver's; the
+  // rows that take no path use the immediate entry).
+  QuadDiagonalPerPath modelled_quad_diagonals = kLlvmpipeQuadDiagonals;
   DefaultComparison default_comparison = DefaultComparison::never;
   int default_order = 0;  // its place among a case's default comparisons (report order)
   std::unique_ptr<Backend> (*make)(const BackendRequest&) = nullptr;
 };
 
 // The reference variant that models a backend (itself for a reference that models nothing
-// else), and whether with softpipe's coverage rules.
+// else), whether with softpipe's coverage rules, and the split of smooth quads it uses: the one
+// the backend's driver uses on the backend's submit path.
 struct ModellingReference {
   std::string backend;
   bool softpipe_coverage = false;
+  QuadDiagonal smooth_quad_diagonal = QuadDiagonal::v0_v2;
 };
 
 // A table of rows and everything decided from them. The program uses one, builtin_backends();

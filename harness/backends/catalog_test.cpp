@@ -113,6 +113,26 @@ TEST_CASE("the fixed-function GL backends take a submit path as NAME@PATH") {
   CHECK(modelling_reference("osmesa-softpipe@vbo").backend == "reference");
   CHECK(modelling_reference("osmesa-softpipe@vbo").softpipe_coverage);
   CHECK_FALSE(modelling_reference("egl@display_list").softpipe_coverage);
+  // The split of smooth quads is the driver's on the path (docs/mesa-notes.md "Submit paths").
+  using D = QuadDiagonal;
+  for (const char* backend : {"osmesa", "egl"}) {
+    INFO(backend);
+    const std::string b = backend;
+    CHECK(modelling_reference(b).smooth_quad_diagonal == D::v0_v2);
+    CHECK(modelling_reference(b + "@arrays").smooth_quad_diagonal == D::v0_v2);
+    CHECK(modelling_reference(b + "@vbo").smooth_quad_diagonal == D::v1_v3);
+    CHECK(modelling_reference(b + "@display_list").smooth_quad_diagonal == D::v1_v3);
+  }
+  for (const char* softpipe : {"osmesa-softpipe", "osmesa-softpipe@arrays", "osmesa-softpipe@vbo",
+                               "osmesa-softpipe@display_list"}) {
+    INFO(softpipe);
+    CHECK(modelling_reference(softpipe).softpipe_coverage);
+    CHECK(modelling_reference(softpipe).smooth_quad_diagonal == D::v1_v3);
+  }
+  CHECK(modelling_reference("osmesa@arrays").backend == "reference");
+  CHECK_FALSE(modelling_reference("osmesa@arrays").softpipe_coverage);
+  for (const char* immediate : {"reference", "reference-float", "glsl-gouraud", "glsl-phong"})
+    CHECK(modelling_reference(immediate).smooth_quad_diagonal == D::v0_v2);
   CHECK(known_backend_list().ends_with(
       "glsl-phong-builtins, glsl:VERT,FRAG, osmesa@PATH, osmesa-softpipe@PATH, egl@PATH (PATH: "
       "arrays, vbo, display_list)"));

@@ -10,10 +10,6 @@
 namespace glc {
 namespace {
 
-CoverageProfile coverage_of(const RenderVariant& v) {
-  return v.softpipe_coverage ? CoverageProfile::softpipe() : CoverageProfile::llvmpipe();
-}
-
 TimedRender time_backend(const LoadedCase& loaded, const Scene& scene, const std::string& backend,
                          const BenchOptions& options) {
   if (std::optional<std::string> why =
@@ -38,7 +34,7 @@ class ReferenceImages {
   const Image& get(const RenderVariant& v) {
     auto it = images_.find(v.label());
     if (it != images_.end()) return it->second;
-    RenderResult r = make_backend(BackendRequest{v.backend, coverage_of(v)})->render(scene_);
+    RenderResult r = make_backend(BackendRequest{v.backend, v.coverage_profile()})->render(scene_);
     if (r.failure) throw std::runtime_error(v.label() + ": " + r.failure->message);
     return images_.emplace(v.label(), std::move(*r.image)).first->second;
   }
@@ -83,8 +79,7 @@ TimingSummary summarize(std::vector<double> seconds) {
 }
 
 RenderVariant accuracy_reference_for(const std::string& backend) {
-  const ModellingReference m = modelling_reference(backend);
-  return {m.backend, m.softpipe_coverage};
+  return modelling_variant(modelling_reference(backend).backend, backend);
 }
 
 BenchCase bench_case(const LoadedCase& loaded, const BenchOptions& options, std::FILE* progress) {

@@ -13,14 +13,6 @@ bool has_capability(const std::string& backend, std::string_view capability) {
                     row->capabilities.end();
 }
 
-// As the suite's plan does: the reference modelling a driver uses that driver's coverage.
-RenderVariant variant_for(const std::string& backend, const std::string& compared_with) {
-  const CatalogRow* row = find_backend(backend);
-  const CatalogRow* other = find_backend(compared_with);
-  return {backend, row && row->kind == BackendKind::reference && other &&
-                       other->modelled_with_softpipe_coverage};
-}
-
 // The suite's default comparisons, then each geometry submission variant of a fixed-function
 // row (osmesa@arrays, ...) against the reference that models its row: the paths must agree with
 // each other and with the reference.
@@ -47,8 +39,8 @@ std::vector<CheckPair> plan_check_pairs(const LoadedCase& loaded,
     if (!backends.empty() && std::find(backends.begin(), backends.end(), actual) == backends.end())
       continue;
     if (cannot_render(actual, loaded.expect.reference_only, loaded.expect.require)) continue;
-    out.push_back(
-        {variant_for(expected, actual), variant_for(actual, expected), Tolerance{}, false});
+    out.push_back({modelling_variant(expected, actual), modelling_variant(actual, expected),
+                   Tolerance{}, false});
     glsl = glsl || has_capability(actual, "glsl-120");
   }
   if (glsl) {

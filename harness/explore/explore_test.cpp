@@ -112,6 +112,7 @@ TEST_CASE("one disagreement seen through several submit paths is one family") {
   const Signature vbo{"reference vs osmesa@vbo", "image", keys};
   const Signature softpipe{"reference[softpipe] vs osmesa-softpipe@display_list", "image", keys};
   CHECK(family_of(vbo) == immediate);
+  CHECK(family_of(Signature{"reference[quads v1-v3] vs osmesa@vbo", "image", keys}) == immediate);
   CHECK(family_of(immediate) == immediate);
   CHECK(family_of(softpipe).pair == "reference[softpipe] vs osmesa-softpipe");
   CHECK(family_of(Signature{"reference vs osmesa@vbo", "image", {"enable=lighting"}}) != immediate);

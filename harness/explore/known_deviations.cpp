@@ -57,7 +57,7 @@ std::string KnownDeviations::recognise(const Signature& signature, Oracle& oracl
     const ModellingReference model = modelling_reference(r.backend);
     const CatalogRow* row = find_backend(r.backend);
     CheckPair pair{
-        {model.backend, model.softpipe_coverage}, {r.backend, false}, Tolerance{}, false};
+        modelling_variant(model.backend, r.backend), {r.backend, false}, Tolerance{}, false};
     if (!row || pair.label() != signature.pair) continue;
     if (!r.minimized) {
       r.minimized = true;

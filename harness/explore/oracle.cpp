@@ -14,8 +14,7 @@ namespace {
 RenderResult render_one(const LoadedCase& loaded, const RenderVariant& v) {
   if (needs_isolation(v.backend)) return render_variant(loaded, v);
   try {
-    const CoverageProfile profile =
-        v.softpipe_coverage ? CoverageProfile::softpipe() : CoverageProfile::llvmpipe();
+    const CoverageProfile profile = v.coverage_profile();
     std::unique_ptr<Backend> backend = make_backend(BackendRequest{v.backend, profile});
     if (!backend) throw std::runtime_error("unknown backend " + v.backend);
     return backend->render(loaded.scene);

@@ -1,6 +1,7 @@
 #include "harness/explore/signature.h"
 
 #include <set>
+#include <string_view>
 
 namespace glc {
 namespace {
@@ -101,6 +102,12 @@ Signature family_of(const Signature& signature) {
     }
     while (i + 1 < signature.pair.size() && signature.pair[i + 1] != ' ') ++i;  // the path
   }
+  // The reference modelling a path splits quads as the path does ("reference[quads v1-v3]",
+  // harness/isolation/render_case.h): the same reference, so the same family.
+  for (const std::string_view split :
+       {", quads v0-v2", ", quads v1-v3", "[quads v0-v2]", "[quads v1-v3]"})
+    for (std::size_t at = pair.find(split); at != std::string::npos; at = pair.find(split))
+      pair.erase(at, split.size());
   family.pair = pair;
   return family;
 }

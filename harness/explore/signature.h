@@ -25,8 +25,9 @@ struct Signature {
   auto operator<=>(const Signature&) const = default;
 };
 
-// One bug as seen through the submit paths of a backend: a signature with the paths dropped from
-// its pair ("reference vs osmesa@vbo" -> "reference vs osmesa"), so the same disagreement on
+// One bug as seen through the submit paths of a backend: a signature with the paths, and the
+// quad split of the reference modelling them, dropped from its pair ("reference[quads v1-v3] vs
+// osmesa@vbo" -> "reference vs osmesa"), so the same disagreement on
 // osmesa, osmesa@arrays, osmesa@vbo and osmesa@display_list is one family in the report.
 Signature family_of(const Signature& signature);
 

@@ -37,6 +37,7 @@ TEST_CASE("the worker accepts exactly the arguments the parent builds") {
   r.address_space_mib = 2048;
   r.egl_device = 1;
   r.softpipe_coverage = true;
+  r.smooth_quad_diagonal = QuadDiagonal::v0_v2;
   r.builtin_state = true;
   const WorkerRequest back = parse_worker_arguments(worker_arguments(r));
   CHECK(back.case_path == r.case_path);
@@ -49,16 +50,24 @@ TEST_CASE("the worker accepts exactly the arguments the parent builds") {
   CHECK(back.address_space_mib == 2048);
   CHECK(back.egl_device == 1);
   CHECK(back.softpipe_coverage);
+  CHECK(back.smooth_quad_diagonal == QuadDiagonal::v0_v2);
   CHECK(back.builtin_state);
   const WorkerRequest once =
       parse_worker_arguments({"c.yaml", "--backend", "osmesa", "--result", "d"});
   CHECK(once.repeat == 0);
   CHECK_FALSE(once.size);
   CHECK_FALSE(once.softpipe_coverage);
+  CHECK_FALSE(once.smooth_quad_diagonal);
   CHECK_FALSE(once.builtin_state);
   CHECK_THROWS_WITH(
       parse_worker_arguments({"c.yaml", "--backend", "osmesa", "--result", "d", "--probe", "x"}),
       "--probe expects builtin-state, got 'x'");
+  CHECK(parse_worker_arguments(
+            {"c.yaml", "--backend", "reference", "--result", "d", "--quads", "v1-v3"})
+            .smooth_quad_diagonal == QuadDiagonal::v1_v3);
+  CHECK_THROWS_WITH(parse_worker_arguments(
+                        {"c.yaml", "--backend", "reference", "--result", "d", "--quads", "v0-v3"}),
+                    "--quads expects v0-v2 or v1-v3, got 'v0-v3'");
   CHECK_THROWS_WITH(parse_worker_arguments({"c.yaml", "--backend", "osmesa"}),
                     "a worker needs CASE, --backend and --result");
   CHECK_THROWS_WITH(parse_size("--size", "512x0"),

@@ -17,7 +17,23 @@ RenderResult failed(RenderFailure::Kind kind, std::string message) {
 }  // namespace
 
 std::string RenderVariant::label() const {
-  return softpipe_coverage ? backend + "[softpipe]" : backend;
+  std::string rules = softpipe_coverage ? "softpipe" : "";
+  if (smooth_quad_diagonal)
+    rules += std::string(rules.empty() ? "" : ", ") + "quads " +
+             (*smooth_quad_diagonal == QuadDiagonal::v0_v2 ? "v0-v2" : "v1-v3");
+  return rules.empty() ? backend : backend + "[" + rules + "]";
+}
+
+RenderVariant modelling_variant(const std::string& reference_backend,
+                                const std::string& compared_with) {
+  const CatalogRow* row = find_backend(reference_backend);
+  if (!row || row->kind != BackendKind::reference || !find_backend(compared_with))
+    return {reference_backend};
+  const ModellingReference m = modelling_reference(compared_with);
+  RenderVariant v{reference_backend, m.softpipe_coverage};
+  if (m.smooth_quad_diagonal != v.coverage_profile().smooth_quad_diagonal)
+    v.smooth_quad_diagonal = m.smooth_quad_diagonal;
+  return v;
 }
 
 RenderResult render_variant(const LoadedCase& loaded, const RenderVariant& variant) {
@@ -28,6 +44,7 @@ RenderResult render_variant(const LoadedCase& loaded, const RenderVariant& varia
     request.case_path = loaded.path;
     request.backend = variant.backend;
     request.softpipe_coverage = variant.softpipe_coverage;
+    request.smooth_quad_diagonal = variant.smooth_quad_diagonal;
     return render_isolated(std::move(request));
   } catch (const std::exception& e) {
     return failed(RenderFailure::Kind::other, variant.label() + ": " + e.what());

@@ -17,6 +17,7 @@
 #include "harness/case/load_case.h"
 #include "harness/image/raw_image.h"
 #include "harness/isolation/child_process.h"
+#include "harness/isolation/render_case.h"
 #include "harness/isolation/render_info.h"
 #include "harness/isolation/timing.h"
 #include "harness/isolation/worker_request.h"
@@ -78,8 +79,9 @@ int handle_request(const WorkerRequest& request, bool limit_memory) {
   LoadedCase loaded;
   std::unique_ptr<Backend> backend;
   try {
-    BackendRequest wanted{request.backend, request.softpipe_coverage ? CoverageProfile::softpipe()
-                                                                     : CoverageProfile::llvmpipe()};
+    const RenderVariant variant{request.backend, request.softpipe_coverage,
+                                request.smooth_quad_diagonal};
+    BackendRequest wanted{request.backend, variant.coverage_profile()};
     wanted.egl_device = request.egl_device;
     backend = make_backend(wanted);
     if (!backend) throw std::invalid_argument(unknown_backend(request.backend));

@@ -115,6 +115,7 @@ TEST_CASE("a request line carries every argument, tabs and backslashes included"
   r.result_dir = "/tmp/r";
   r.size = FramebufferSize{64, 32};
   r.softpipe_coverage = true;
+  r.smooth_quad_diagonal = QuadDiagonal::v1_v3;
   const std::string line = request_line(r);
   CHECK(line.find('\n') == std::string::npos);
   const WorkerRequest back = parse_request_line(line);
@@ -123,6 +124,7 @@ TEST_CASE("a request line carries every argument, tabs and backslashes included"
   CHECK(back.result_dir == r.result_dir);
   CHECK(back.size->width == 64);
   CHECK(back.softpipe_coverage);
+  CHECK(back.smooth_quad_diagonal == QuadDiagonal::v1_v3);
   CHECK_THROWS_AS(parse_request_line("a\\x"), std::invalid_argument);
   CHECK(parse_answer_line("done 3") == 3);
   CHECK_FALSE(parse_answer_line("dome 3"));

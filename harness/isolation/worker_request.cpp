@@ -49,6 +49,10 @@ std::vector<std::string> worker_arguments(const WorkerRequest& r) {
     args.push_back("--coverage");
     args.push_back("softpipe");
   }
+  if (r.smooth_quad_diagonal) {
+    args.push_back("--quads");
+    args.push_back(*r.smooth_quad_diagonal == QuadDiagonal::v0_v2 ? "v0-v2" : "v1-v3");
+  }
   if (r.builtin_state) {
     args.push_back("--probe");
     args.push_back("builtin-state");
@@ -87,6 +91,10 @@ WorkerRequest parse_worker_arguments(const std::vector<std::string>& args) {
       if (v != "softpipe" && v != "llvmpipe")
         throw std::invalid_argument("--coverage expects llvmpipe or softpipe, got '" + v + "'");
       r.softpipe_coverage = v == "softpipe";
+    } else if (a == "--quads") {
+      if (v != "v0-v2" && v != "v1-v3")
+        throw std::invalid_argument("--quads expects v0-v2 or v1-v3, got '" + v + "'");
+      r.smooth_quad_diagonal = v == "v0-v2" ? QuadDiagonal::v0_v2 : QuadDiagonal::v1_v3;
     } else if (a == "--probe") {
       if (v != "builtin-state")
         throw std::invalid_argument("--probe expects builtin-state, got '" + v + "'");

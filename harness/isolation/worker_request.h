@@ -1,7 +1,7 @@
 // The one protocol between glconform and its render workers (docs/architecture.md "Isolation of
 // Mesa renders"). The parent starts `PROGRAM worker CASE --backend B --result DIR [--repeat N]
 // [--size WxH] [--address-space-mib N] [--egl-device N] [--coverage softpipe]
-// [--probe builtin-state]`, PROGRAM being
+// [--quads v0-v2|v1-v3] [--probe builtin-state]`, PROGRAM being
 // glconform-worker beside the executable (it starts without OpenImageIO) or glconform itself; the
 // worker leaves in DIR
 //   info.txt     status, renderer, version, seconds, message (render_info.h);
@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "harness/isolation/timing.h"
+#include "reference_impl/coverage_profile.h"
 
 namespace glc {
 
@@ -36,6 +37,8 @@ struct WorkerRequest {
   std::optional<int> egl_device;        // egl only: render on EGL device N
   bool softpipe_coverage = false;       // a reference only: with softpipe's coverage rules
   bool builtin_state = false;           // probe the built-in uniforms instead of rendering
+  // A reference only: split smooth quads along this diagonal, not the coverage profile's own.
+  std::optional<QuadDiagonal> smooth_quad_diagonal{};
 };
 
 // The arguments after `PROGRAM worker`.

@@ -175,7 +175,8 @@ StabilityCase stability_case(const LoadedCase& loaded, const std::vector<std::st
     BackendDiff b;
     b.backend = backend;
     const ModellingReference m = modelling_reference(backend);
-    b.versus = m.backend + (m.softpipe_coverage ? "[softpipe]" : "");
+    const RenderVariant model = modelling_variant(m.backend, backend);
+    b.versus = model.label();
     if (std::optional<std::string> why =
             cannot_render(backend, loaded.expect.reference_only, loaded.expect.require)) {
       b.failure = RenderFailure{RenderFailure::Kind::not_supported, *why};
@@ -191,7 +192,7 @@ StabilityCase stability_case(const LoadedCase& loaded, const std::vector<std::st
     auto it = references.find(b.versus);
     if (it == references.end()) {
       RenderOptions o = options_of(m.backend);
-      if (m.softpipe_coverage) o.coverage = CoverageProfile::softpipe();
+      o.coverage = model.coverage_profile();
       it = references.emplace(b.versus, render(scene, o)).first;
     }
     b.stats = compare(it->second, *actual.image, {1, 0}).stats;

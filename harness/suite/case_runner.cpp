@@ -30,9 +30,12 @@ struct Rendered {
   RenderInfo info;
 };
 
-// A file name for a variant: user shader names (glsl:VERT,FRAG) carry path characters.
+// A file name for a variant: user shader names (glsl:VERT,FRAG) carry path characters;
+// "reference.softpipe", "reference.quads-v1-v3" for the reference under another driver's rules.
 std::string file_stem(const RenderVariant& v) {
   std::string stem = v.softpipe_coverage ? v.backend + ".softpipe" : v.backend;
+  if (v.smooth_quad_diagonal)
+    stem += *v.smooth_quad_diagonal == QuadDiagonal::v0_v2 ? ".quads-v0-v2" : ".quads-v1-v3";
   for (char& c : stem)
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '.' && c != '_') c = '_';
   return stem;

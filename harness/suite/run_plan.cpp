@@ -24,16 +24,6 @@ std::vector<Comparison> default_comparisons_for(const Expectations& e) {
   return out;
 }
 
-// The reference modelling a Mesa driver uses that driver's coverage rules (the softpipe
-// comparison uses softpipe's), so coverage differences between drivers are not reported as
-// lighting differences.
-RenderVariant variant_for(const std::string& backend, const std::string& compared_with) {
-  const CatalogRow* row = find_backend(backend);
-  const CatalogRow* other = find_backend(compared_with);
-  return {backend, row && row->kind == BackendKind::reference && other &&
-                       other->modelled_with_softpipe_coverage};
-}
-
 std::optional<KnownDeviation> deviation_for(const Expectations& e, const std::string& backend) {
   for (const KnownDeviation& d : e.known_deviations)
     if (d.backend == backend) return d;
@@ -71,8 +61,8 @@ std::vector<PlannedComparison> plan_comparisons(const LoadedCase& loaded,
     if (!backends.empty() &&
         std::find(backends.begin(), backends.end(), c.actual) == backends.end())
       continue;
-    PlannedComparison p{variant_for(c.expected, c.actual),
-                        variant_for(c.actual, c.expected),
+    PlannedComparison p{modelling_variant(c.expected, c.actual),
+                        modelling_variant(c.actual, c.expected),
                         {c.threshold, c.edge},
                         deviation_for(e, c.actual),
                         {}};

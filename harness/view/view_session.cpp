@@ -92,8 +92,7 @@ void ViewSession::render() {
 }
 
 void ViewSession::render_diff() {
-  const ModellingReference m = modelling_reference(backend_);
-  const RenderVariant v{m.backend, m.softpipe_coverage};
+  const RenderVariant v = modelling_variant(modelling_reference(backend_).backend, backend_);
   const RenderResult expected = render_variant(loaded_, v);
   if (expected.failure || expected.image->width != image_.width ||
       expected.image->height != image_.height) {
