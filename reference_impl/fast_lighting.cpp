@@ -141,7 +141,7 @@ void add_light_lanes(FaceLanes<Real>& sum, const MaterialTerms<Real>& m, const L
   const RVec3<Real> d_cm = RVec3<Real>(m.d_cm);
   const RVec3<Real> s_cm_s_cli = RVec3<Real>(m.s_cm) * L.s_cli;
   Lanes<Real> n_dot, cr, cg, cb;
-  LaneFlags f_i{};
+  LaneFlags f_i{}, f_i_uncertain{};
   for (int i = 0; i < kLanes; ++i) {
     n_dot[i] = nx[i] * lv.VP.x[i] + ny[i] * lv.VP.y[i] + nz[i] * lv.VP.z[i];
     // n (.) VP_pli = max(n . VP_pli, 0), std::max's (a < b) ? b : a.
@@ -151,9 +151,19 @@ void add_light_lanes(FaceLanes<Real>& sum, const MaterialTerms<Real>& m, const L
     cg[i] = a_cm_a_cli.g + diffuse_factor * d_cm.g * L.d_cli.g;
     cb[i] = a_cm_a_cli.b + diffuse_factor * d_cm.b * L.d_cli.b;
     f_i[i] = (n_dot_VP != Real(0)) | mistakes.specular_without_diffuse_gate ? 1 : 0;
+    // add_light's f_i_uncertain: |n . VP_pli| within 1e-5 |n| of 0 (spec 2.1.1's accuracy).
+    const Real n_length = std::sqrt(nx[i] * nx[i] + ny[i] * ny[i] + nz[i] * nz[i]);
+    f_i_uncertain[i] =
+        !mistakes.specular_without_diffuse_gate && std::abs(n_dot[i]) <= Real(1e-5) * n_length;
   }
   Lanes<Real> sr{}, sg{}, sb{};  // the specular term, zero where it is not evaluated
-  if (s_cm_s_cli != RVec3<Real>(Real(0))) {
+  // As add_light: with a zero specular colour only a normal longer than 1 can take the power
+  // beyond the guaranteed range, so only then is it evaluated.
+  const bool colour = s_cm_s_cli != RVec3<Real>(Real(0));
+  bool long_normal = false;
+  for (int i = 0; i < count; ++i)
+    long_normal |= nx[i] * nx[i] + ny[i] * ny[i] + nz[i] * nz[i] > Real(1);
+  if (colour || long_normal) {
     Lanes<Real> base;
     LaneFlags degenerate{};
     if constexpr (kReflection) {
@@ -187,13 +197,18 @@ void add_light_lanes(FaceLanes<Real>& sum, const MaterialTerms<Real>& m, const L
     }
     // power(): s^e with 0^0 taken as 1 and flagged; the library's pow for the rest.
     for (int i = 0; i < count; ++i) {
-      if (!lv.active[i] || !f_i[i]) continue;
+      const bool uncertain = f_i_uncertain[i] && colour;
+      if (!lv.active[i] || !(f_i[i] || uncertain)) continue;
       const bool zero_to_zero = base[i] == Real(0) && m.s_rm == Real(0);
       const Real p = zero_to_zero ? Real(1) : std::pow(base[i], m.s_rm);
-      sr[i] = p * s_cm_s_cli.r;
-      sg[i] = p * s_cm_s_cli.g;
-      sb[i] = p * s_cm_s_cli.b;
-      undefined[i] |= degenerate[i] || zero_to_zero ? 1 : 0;
+      if (uncertain && visible_jump(lv.att_spot[i] * p, s_cm_s_cli)) undefined[i] = 1;
+      if (!f_i[i]) continue;
+      const Real q = colour ? p : Real(0);  // a zero colour adds nothing, even past the range
+      sr[i] = q * s_cm_s_cli.r;
+      sg[i] = q * s_cm_s_cli.g;
+      sb[i] = q * s_cm_s_cli.b;
+      undefined[i] |=
+          (colour && (degenerate[i] || zero_to_zero)) || beyond_guaranteed_range(p) ? 1 : 0;
     }
   }
   // The lanes the light does not reach keep their sums.

@@ -18,12 +18,18 @@
 // - att_i with a zero denominator (all three factors 0, or only k0 = 0 at distance 0): 1.
 // - a zero spot direction: P_pli V . s_dli is taken as 0.
 // - a zero-length normal under GL_NORMALIZE, or a singular modelview (vertex_stage.h).
+// - (n . h_i)^s_rm beyond 2^32, the largest magnitude spec 2.1.1 guarantees (a long normal
+//   without GL_NORMALIZE): even times a zero specular colour, whose product is 0 in exact
+//   arithmetic, a float GL overflows to infinity and gets NaN (beyond_guaranteed_range).
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "reference_impl/deliberate_mistakes.h"
 #include "reference_impl/geometry.h"
+#include "reference_impl/modelled_deviations.h"
 #include "reference_impl/shading_interface.h"
 #include "reference_impl/vertex_stage.h"
 #include "scene/scene.h"
@@ -75,6 +81,7 @@ struct LightingSetup {
   ColorMaterial color_material_state;
   LightingFunction<Real> evaluate = nullptr;  // chosen from the features
   DeliberateMistakes mistakes{};              // none by default: GL's equation
+  ModelledDeviations deviations{};            // none by default: GL's equation
 };
 
 template <typename Real>
@@ -89,6 +96,31 @@ struct DrawSetup {
 //   1 when the cutoff is 180 (the caller does not call this then).
 template <typename Real>
 Real spot_factor(Real PV_dot_s, Real cos_c_rli, Real s_rli, bool& undefined);
+
+// Spec 2.1.1 guarantees floating-point magnitudes up to 2^32 only (2^10 for colours): a factor
+// of the lighting equation beyond that, such as (n . h_i)^s_rm with a long normal, has no value
+// every GL must compute (float overflows to infinity near 2^128, and infinity times a zero colour
+// is NaN), so the result is flagged undefined.
+template <typename Real>
+bool beyond_guaranteed_range(Real factor) {
+  return !(factor <= Real(4294967296.0));
+}
+
+// Whether adding or leaving out factor * s_cm_s_cli can change an 8-bit colour.
+template <typename Real>
+bool visible_jump(Real factor, const RVec3<Real>& s_cm_s_cli) {
+  const Real largest =
+      std::max({std::abs(s_cm_s_cli.r), std::abs(s_cm_s_cli.g), std::abs(s_cm_s_cli.b)});
+  return std::abs(factor) * largest > Real(0.5 / 255);
+}
+
+// spot_factor, or 0 on the cone's edge under the modelled strict_spot_cone deviation.
+template <typename Real>
+Real spot_factor_as(const ModelledDeviations& d, Real PV_dot_s, Real cos_c_rli, Real s_rli,
+                    bool& undefined) {
+  if (d.strict_spot_cone && !(PV_dot_s > cos_c_rli)) return Real(0);
+  return spot_factor(PV_dot_s, cos_c_rli, s_rli, undefined);
+}
 
 // att_i of spec 2.14.1 for a positional light at distance ||VP_pli||.
 template <typename Real>

@@ -61,8 +61,11 @@ struct VertexPoint {
   RVec3<Real> xyz;
 };
 
+// Under the modelled vp_from_undivided_vertex deviation, (x, y, z) is taken as it is.
 template <typename Real>
-VertexPoint<Real> vertex_point(const RVec4<Real>& eye_position) {
+VertexPoint<Real> vertex_point(const RVec4<Real>& eye_position, const ModelledDeviations& d) {
+  if (d.vp_from_undivided_vertex)
+    return {Point<Real>{eye_position}, true, RVec3<Real>(eye_position)};
   const bool finite = eye_position.w != Real(0);
   return {Point<Real>{eye_position}, finite,
           finite ? RVec3<Real>(eye_position) / eye_position.w : RVec3<Real>(Real(0))};
@@ -77,7 +80,8 @@ struct LightAtVertex {
 };
 
 template <typename Real>
-LightAtVertex<Real> light_at_vertex(const LightSource<Real>& L, const VertexPoint<Real>& V) {
+LightAtVertex<Real> light_at_vertex(const LightSource<Real>& L, const VertexPoint<Real>& V,
+                                    const ModelledDeviations& d) {
   if (!L.positional) return {L.VP_directional, L.directional_att_spot, L.directional_undefined};
   const Direction<Real> VP =
       V.finite ? direction_between(V.xyz, L.P_pli_xyz) : direction_between(V.V, L.P_pli);
@@ -85,7 +89,8 @@ LightAtVertex<Real> light_at_vertex(const LightSource<Real>& L, const VertexPoin
   if (L.attenuated) out.att_spot = attenuation_factor(VP.distance, L.k0, L.k1, L.k2, out.undefined);
   // P_pli V, from the light to the vertex, is -VP_pli.
   if (L.spot)
-    out.att_spot *= spot_factor(glm::dot(-VP.unit, L.s_dli), L.cos_c_rli, L.s_rli, out.undefined);
+    out.att_spot *=
+        spot_factor_as(d, glm::dot(-VP.unit, L.s_dli), L.cos_c_rli, L.s_rli, out.undefined);
   return out;
 }
 
@@ -106,6 +111,24 @@ Real power(Real base, Real exponent, bool& zero_to_zero) {
   return zero_to_zero ? Real(1) : std::pow(base, exponent);
 }
 
+// The specular factor under the modelled zero_shininess_lit deviation (modelled_deviations.h):
+// Mesa's LIT with n . VP_pli as both the base and the exponent, in float.
+template <typename Real>
+Real mesa_zero_shininess_specular(Real n_dot_VP_unclamped) {
+  const float d = static_cast<float>(n_dot_VP_unclamped);
+  if (!(d > 0.0f)) return Real(0);
+  return static_cast<Real>(std::pow(d, std::clamp(d, -128.0f, 128.0f)));
+}
+
+// Whether a light's specular term follows the zero_shininess_lit deviation: shininess 0 on the
+// faces lit, and att_i spot_i present (a spot, or an attenuated positional light).
+template <typename Real, bool kTwoSide>
+bool zero_shininess_lit(const LightingSetup<Real>& s, const MaterialTerms<Real>& front,
+                        const MaterialTerms<Real>& back, const LightSource<Real>& L) {
+  return s.deviations.zero_shininess_lit && front.s_rm == Real(0) &&
+         (!kTwoSide || back.s_rm == Real(0)) && (L.spot || (L.positional && L.attenuated));
+}
+
 template <typename Real>
 struct FaceSum {
   RVec3<Real> primary;
@@ -119,7 +142,7 @@ struct FaceSum {
 template <typename Real, bool kSeparateSpecular, bool kReflection>
 void add_light(FaceSum<Real>& sum, const MaterialTerms<Real>& m, const LightSource<Real>& L,
                const LightAtVertex<Real>& lv, const RVec3<Real>& n, const RVec3<Real>& VP_e,
-               const DeliberateMistakes& mistakes, bool& undefined) {
+               const DeliberateMistakes& mistakes, bool mesa_zero_shininess, bool& undefined) {
   const Real n_dot_VP = clamped_dot(n, lv.VP_pli);
   // The deliberate no_clamp mistake: n . VP_pli unclamped in the diffuse term only.
   const Real diffuse_factor = mistakes.no_clamp ? glm::dot(n, lv.VP_pli) : n_dot_VP;
@@ -129,7 +152,19 @@ void add_light(FaceSum<Real>& sum, const MaterialTerms<Real>& m, const LightSour
   // f_i = 1 when n (.) VP_pli != 0, else 0 (spec 2.14.1); always 1 under the deliberate
   // specular_without_diffuse_gate mistake.
   const bool f_i = n_dot_VP != Real(0) || mistakes.specular_without_diffuse_gate;
-  if (f_i && s_cm_s_cli != RVec3<Real>(Real(0))) {
+  // f_i jumps at n . VP_pli = 0, and spec 2.1.1 asks only that results be "accurate to about 1
+  // part in 10^5": within that of 0 a GL may take either side, so where the jump is visible
+  // (more than half an 8-bit step) the colour is undefined.
+  const bool f_i_uncertain = !mistakes.specular_without_diffuse_gate &&
+                             std::abs(glm::dot(n, lv.VP_pli)) <= Real(1e-5) * glm::length(n);
+  if (mesa_zero_shininess) {
+    // Mesa multiplies even a zero light product, so an infinite power gives NaN.
+    specular = mesa_zero_shininess_specular(glm::dot(n, lv.VP_pli)) * s_cm_s_cli;
+  } else if (const bool colour = s_cm_s_cli != RVec3<Real>(Real(0));
+             (f_i && (colour || glm::dot(n, n) > Real(1))) || (f_i_uncertain && colour)) {
+    // With a zero specular colour the power still matters where it can leave the guaranteed
+    // range (beyond_guaranteed_range), which takes a normal longer than 1: (n (.) h_i) <= |n|,
+    // and |R| <= 1 for |n| <= 1.
     bool degenerate = false;
     Real base;
     if constexpr (kReflection) {
@@ -139,8 +174,13 @@ void add_light(FaceSum<Real>& sum, const MaterialTerms<Real>& m, const LightSour
       base = clamped_dot(n, unit_half_vector(lv.VP_pli, VP_e, degenerate));
     }
     bool zero_to_zero = false;
-    specular = power(base, m.s_rm, zero_to_zero) * s_cm_s_cli;
-    undefined = undefined || degenerate || zero_to_zero;
+    const Real p = power(base, m.s_rm, zero_to_zero);
+    if (f_i) {
+      if (colour) specular = p * s_cm_s_cli;
+      undefined =
+          undefined || (colour && (degenerate || zero_to_zero)) || beyond_guaranteed_range(p);
+    }
+    if (f_i_uncertain && visible_jump(lv.att_spot * p, s_cm_s_cli)) undefined = true;
   }
   if constexpr (kSeparateSpecular) {
     sum.primary += lv.att_spot * c;
@@ -176,7 +216,7 @@ template <typename Real, bool kTwoSide, bool kLocalViewer, bool kSeparateSpecula
 LitColors<Real> lit(const LightingSetup<Real>& s, const RVec4<Real>& eye_position,
                     const RVec3<Real>& n, const RVec4<Real>& color) {
   bool undefined = false;
-  const VertexPoint<Real> V = vertex_point(eye_position);
+  const VertexPoint<Real> V = vertex_point(eye_position, s.deviations);
   MaterialTerms<Real> front_scratch, back_scratch;
   const MaterialTerms<Real>& front =
       material_at_vertex(s, s.front, Face::front, color, front_scratch);
@@ -192,15 +232,17 @@ LitColors<Real> lit(const LightingSetup<Real>& s, const RVec4<Real>& eye_positio
   FaceSum<Real> back_sum = emission_and_scene_ambient(back, s.a_cs);
   for (int i = 0; i < s.light_count; ++i) {
     const LightSource<Real>& L = s.lights[i];
-    const LightAtVertex<Real> lv = light_at_vertex(L, V);
+    const LightAtVertex<Real> lv = light_at_vertex(L, V, s.deviations);
     undefined = undefined || lv.undefined;
-    if (lv.att_spot == Real(0)) continue;  // outside the cone or attenuated to nothing
+    const bool mesa_zero_shininess = zero_shininess_lit<Real, kTwoSide>(s, front, back, L);
+    // Outside the cone or attenuated to nothing (Mesa multiplies by the 0 all the same).
+    if (lv.att_spot == Real(0) && !mesa_zero_shininess) continue;
     add_light<Real, kSeparateSpecular, kReflection>(front_sum, front, L, lv, n, VP_e, s.mistakes,
-                                                    undefined);
+                                                    mesa_zero_shininess, undefined);
     // Spec 2.14.1: the back colour uses the back material and the normal -n.
     if constexpr (kTwoSide)
       add_light<Real, kSeparateSpecular, kReflection>(back_sum, back, L, lv, -n, VP_e, s.mistakes,
-                                                      undefined);
+                                                      mesa_zero_shininess, undefined);
   }
   // Spec 2.14.1: the alpha of the lit colour is the diffuse material's; c_sec's alpha is 1.
   LitColors<Real> out;

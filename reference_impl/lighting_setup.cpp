@@ -17,7 +17,8 @@ MaterialTerms<Real> material_terms(const Material& m) {
 // The light's position and spot direction are those of glLightfv time, transformed by the
 // modelview then current (spec 2.14.1; state.h).
 template <typename Real>
-LightSource<Real> light_source(const Light& l, bool spot, bool attenuated) {
+LightSource<Real> light_source(const Light& l, bool spot, bool attenuated,
+                               const ModelledDeviations& deviations) {
   LightSource<Real> L;
   L.a_cli = RVec3<Real>(l.ambient);
   L.d_cli = RVec3<Real>(l.diffuse);
@@ -43,13 +44,14 @@ LightSource<Real> light_source(const Light& l, bool spot, bool attenuated) {
   L.VP_directional = VP.unit;
   L.directional_undefined = !VP.defined || (spot && L.spot_direction_zero);
   if (spot)
-    L.directional_att_spot =
-        spot_factor(glm::dot(-VP.unit, L.s_dli), L.cos_c_rli, L.s_rli, L.directional_undefined);
+    L.directional_att_spot = spot_factor_as(deviations, glm::dot(-VP.unit, L.s_dli), L.cos_c_rli,
+                                            L.s_rli, L.directional_undefined);
   return L;
 }
 
 template <typename Real>
-LightingSetup<Real> lighting_setup(const FixedFunctionState& state, const Features& f) {
+LightingSetup<Real> lighting_setup(const FixedFunctionState& state, const Features& f,
+                                   const ModelledDeviations& deviations) {
   LightingSetup<Real> s;
   s.evaluate = lighting_function_for<Real>(f);
   s.front = material_terms<Real>(state.front_material);
@@ -61,7 +63,7 @@ LightingSetup<Real> lighting_setup(const FixedFunctionState& state, const Featur
     const auto bit = static_cast<std::uint8_t>(1u << i);
     if ((f.enabled_lights & bit) == 0) continue;
     s.lights[s.light_count++] = light_source<Real>(state.lights[i], (f.spot_lights & bit) != 0,
-                                                   (f.attenuated_lights & bit) != 0);
+                                                   (f.attenuated_lights & bit) != 0, deviations);
   }
   return s;
 }
@@ -69,13 +71,15 @@ LightingSetup<Real> lighting_setup(const FixedFunctionState& state, const Featur
 }  // namespace
 
 template <typename Real>
-DrawSetup<Real> make_draw_setup(const Draw& draw, const DeliberateMistakes& mistakes) {
+DrawSetup<Real> make_draw_setup(const Draw& draw, const DeliberateMistakes& mistakes,
+                                const ModelledDeviations& deviations) {
   DrawSetup<Real> setup;
   setup.features = draw.features();
   setup.vertex = make_vertex_transform<Real>(draw.modelview, draw.projection, draw.state.enable);
   setup.vertex.modelview_normal = mistakes.modelview_normal;
-  setup.lighting = lighting_setup<Real>(draw.state, setup.features);
+  setup.lighting = lighting_setup<Real>(draw.state, setup.features, deviations);
   setup.lighting.mistakes = mistakes;
+  setup.lighting.deviations = deviations;
   return setup;
 }
 
@@ -91,7 +95,8 @@ LitColors<Real> light(const DrawSetup<Real>& setup, const RVec4<Real>& eye_posit
 }
 
 #define GLC_INSTANTIATE_SHADING_INTERFACE(Real)                                           \
-  template DrawSetup<Real> make_draw_setup<Real>(const Draw&, const DeliberateMistakes&); \
+  template DrawSetup<Real> make_draw_setup<Real>(const Draw&, const DeliberateMistakes&,  \
+                                                 const ModelledDeviations&);              \
   template EyeVertex<Real> transform_vertex<Real>(const DrawSetup<Real>&, const Vertex&); \
   template LitColors<Real> light<Real>(const DrawSetup<Real>&, const RVec4<Real>&,        \
                                        const RVec3<Real>&, const RVec4<Real>&);

@@ -69,12 +69,12 @@ class DrawRenderer {
       : draw_(draw),
         options_(options),
         fb_(fb),
-        setup_(make_draw_setup<Real>(draw, options.mistakes)),
+        setup_(make_draw_setup<Real>(draw, options.mistakes, options.deviations)),
         viewport_{scene.width, scene.height, scene.depth_range_near, scene.depth_range_far},
         phong_(options.shading == Shading::phong && draw.state.enable.lighting),
         flat_(!phong_ && draw.state.shade_model == ShadeModel::flat),
         flat_current_color_(phong_ && draw.state.shade_model == ShadeModel::flat) {
-    if (options.path == RenderPath::fast)
+    if (options.path == RenderPath::fast && !options.deviations.any())
       fast_.emplace(
           FastDraw<Real>{flat_, phong_, draw.state.enable.depth_test,
                          options.coverage.depth_rounding, &setup_,
@@ -274,7 +274,9 @@ Image to_image(RenderTarget<Real>&& fb) {
 template <typename Real>
 RenderTarget<Real> render_in(const Scene& scene, const RenderOptions& options, bool want_colors) {
   const KeptColor kept =
-      options.path == RenderPath::fast && !want_colors ? KeptColor::rgba8 : KeptColor::real;
+      options.path == RenderPath::fast && !options.deviations.any() && !want_colors
+          ? KeptColor::rgba8
+          : KeptColor::real;
   RenderTarget<Real> fb(scene, options.coverage, kept);
   for (const Draw& draw : scene.draws) DrawRenderer<Real>(draw, scene, options, fb).run();
   return fb;

@@ -7,6 +7,7 @@
 
 #include "reference_impl/coverage_profile.h"
 #include "reference_impl/deliberate_mistakes.h"
+#include "reference_impl/modelled_deviations.h"
 #include "scene/image.h"
 #include "scene/scene.h"
 
@@ -27,6 +28,9 @@ struct RenderOptions {
   CoverageProfile coverage = CoverageProfile::llvmpipe();
   DeliberateMistakes mistakes{};  // none: OpenGL 2.1. Only a grader's diagnosis sets them.
   RenderPath path = RenderPath::fast;
+  // None: OpenGL 2.1. Only explore's explanation of a disagreement sets them; they run on the
+  // straightforward path, whatever `path` says.
+  ModelledDeviations deviations{};
 };
 
 Image render(const Scene& scene, const RenderOptions& options = {});

@@ -7,6 +7,7 @@
 
 #include "reference_impl/deliberate_mistakes.h"
 #include "reference_impl/geometry.h"
+#include "reference_impl/modelled_deviations.h"
 #include "scene/scene.h"
 
 namespace glc {
@@ -45,9 +46,11 @@ struct LitColors {
 template <typename Real>
 struct DrawSetup;  // defined in lighting.h
 
-// Build once per draw. `mistakes` (none by default) departs from GL on request only.
+// Build once per draw. `mistakes` and `deviations` (none by default) depart from GL on request
+// only.
 template <typename Real>
-DrawSetup<Real> make_draw_setup(const Draw& draw, const DeliberateMistakes& mistakes = {});
+DrawSetup<Real> make_draw_setup(const Draw& draw, const DeliberateMistakes& mistakes = {},
+                                const ModelledDeviations& deviations = {});
 
 // Vertex stage (spec 2.11.3): transform one vertex.
 template <typename Real>

@@ -36,8 +36,10 @@ const ReferenceVariant* find_variant(const std::string& name) {
 class ReferenceBackend : public Backend {
  public:
   ReferenceBackend(const ReferenceVariant& variant, CoverageProfile coverage,
-                   const DeliberateMistakes& mistakes)
-      : variant_(variant), options_{variant.precision, variant.shading, coverage, mistakes} {}
+                   const DeliberateMistakes& mistakes, const ModelledDeviations& deviations)
+      : variant_(variant), options_{variant.precision, variant.shading, coverage, mistakes} {
+    options_.deviations = deviations;
+  }
 
   std::string name() const override { return std::string(variant_.name); }
 
@@ -64,10 +66,11 @@ class ReferenceBackend : public Backend {
 }  // namespace
 
 std::unique_ptr<Backend> make_reference_backend(const std::string& name, CoverageProfile profile,
-                                                const DeliberateMistakes& mistakes) {
+                                                const DeliberateMistakes& mistakes,
+                                                const ModelledDeviations& deviations) {
   const ReferenceVariant* variant = find_variant(name);
   if (!variant) return nullptr;
-  return std::make_unique<ReferenceBackend>(*variant, profile, mistakes);
+  return std::make_unique<ReferenceBackend>(*variant, profile, mistakes, deviations);
 }
 
 }  // namespace glc

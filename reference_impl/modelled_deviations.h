@@ -1,0 +1,33 @@
+// Departures from OpenGL 2.1 that a Mesa driver is measured to make, which the reference can
+// make on request so that a disagreement can be explained: when the reference with deviation X
+// agrees with the driver where the plain reference does not, X accounts for every pixel of the
+// difference (harness/explore/deviation_models.h, docs/explore.md "Explained by a modelled
+// deviation"). These are NOT GL. With every flag false (the default) the reference computes
+// exactly what the spec says, bit for bit as without this struct. Each flag names the recorded
+// case whose known deviations give the evidence (docs/mesa-notes.md).
+#pragma once
+
+namespace glc {
+
+struct ModelledDeviations {
+  // VP_pli taken from the vertex's eye coordinates (x, y, z) without dividing by w, where spec
+  // 2.14.1 uses the point the homogeneous vertex stands for. Mesa's ffvertex_prog.c subtracts
+  // the undivided modelview * vertex. Recorded in cases/lights/vertex_w_positional.yaml.
+  bool vp_from_undivided_vertex = false;
+  // The spot cone tested strictly, PV . s > cos(c_rli), where spec 2.14.1 lights a vertex with
+  // PV . s >= cos(c_rli). Mesa's ffvertex_prog.c: SLT(cos_cutoff, PV . s). Recorded in
+  // cases/extremes/spot_cutoff_0_on_axis.yaml.
+  bool strict_spot_cone = false;
+  // With shininess 0 (front, and back when two-sided) and a light that has att_i spot_i (a spot
+  // cutoff != 180, or a positional light with attenuation != (1, 0, 0)), Mesa's ffvertex_prog.c
+  // writes n . VP_pli into every component of the LIT operand, so the specular factor
+  // f_i (n (.) h_i)^0 = f_i becomes f_i (n . VP_pli)^clamp(n . VP_pli, -128, 128), in float, and
+  // is multiplied by att_i spot_i even where that is 0 (an infinite power times 0 is NaN).
+  // Recorded in cases/extremes/shininess_0_attenuated.yaml and shininess_0_spot.yaml.
+  bool zero_shininess_lit = false;
+
+  bool any() const { return vp_from_undivided_vertex || strict_spot_cone || zero_shininess_lit; }
+  bool operator==(const ModelledDeviations&) const = default;
+};
+
+}  // namespace glc
