@@ -11,6 +11,7 @@
 #include <set>
 #include <thread>
 
+#include "harness/explore/deviation_models.h"
 #include "harness/explore/generator.h"
 #include "harness/explore/geometry_rules.h"
 #include "harness/explore/known_deviations.h"
@@ -141,12 +142,56 @@ class Exploration {
       result_.stats.comparisons += static_cast<long>(pairs.size());
       coverage_.insert(generated.coverage.begin(), generated.coverage.end());
     }
-    for (const std::optional<Disagreement>& d : verdicts)
-      if (d) hit(generated.doc, loaded, *d, index, seed, scratch);
+    // One bug of a scene usually shows on several pairs (osmesa, egl, softpipe, their submit
+    // paths): a case minimized for one pair is tried on the scene's other hits first, and
+    // shrunk again only for a hit it does not reproduce.
+    std::vector<std::pair<std::string, CaseNode>> shrunk;  // this scene's: kind, minimized case
+    for (const std::optional<Disagreement>& d : verdicts) {
+      if (!d) continue;
+      if (reuse(shrunk, generated.doc, loaded, *d, index, seed, scratch)) continue;
+      if (std::optional<CaseNode> m = hit(generated.doc, loaded, *d, index, seed, scratch))
+        shrunk.emplace_back(d->kind, std::move(*m));
+    }
   }
 
-  void hit(const CaseNode& doc, const LoadedCase& loaded, const Disagreement& d,
-           std::uint64_t index, std::uint64_t seed, const std::string& scratch) {
+  // Whether one of `shrunk` shows d's disagreement on d's pair (same kind, unexplained); if so
+  // the hit is recorded under that case's keys.
+  bool reuse(const std::vector<std::pair<std::string, CaseNode>>& shrunk, const CaseNode& doc,
+             const LoadedCase& loaded, const Disagreement& d, std::uint64_t index,
+             std::uint64_t seed, const std::string& scratch) {
+    for (const auto& [kind, small] : shrunk) {
+      if (kind != d.kind) continue;
+      try {
+        const LoadedCase c = write_and_load(small, scratch + "/reuse.yaml");
+        const auto v = oracle_.judge(c, {d.pair});
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          ++result_.stats.minimize_comparisons;
+        }
+        if (!v.front() || v.front()->kind != d.kind ||
+            !explaining_models(oracle_, c, *v.front()).empty())
+          continue;
+        Signature sig{d.pair.label(), d.kind, state_keys(small)};
+        const std::string known = known_.recognise(sig, oracle_, options_.minimize);
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          ++result_.stats.hits;
+        }
+        record(sig, known, small, doc, *v.front(), index, seed, 0, group_key(d, loaded.scene));
+        return true;
+      } catch (const std::exception&) {
+      }
+    }
+    return false;
+  }
+
+  // Records one disagreeing verdict; returns the case it minimized to, if it minimized.
+  std::optional<CaseNode> hit(const CaseNode& doc, const LoadedCase& loaded, const Disagreement& d,
+                              std::uint64_t index, std::uint64_t seed, const std::string& scratch) {
+    if (const auto models = explaining_models(oracle_, loaded, d); !models.empty()) {
+      explained(doc, d, models, index, seed);
+      return std::nullopt;
+    }
     const std::string group = group_key(d, loaded.scene);
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -157,7 +202,7 @@ class Exploration {
         Finding& f = result_.findings[it->second.finding];
         ++f.hits;
         if (f.scene_indices.size() < 8) f.scene_indices.push_back(index);
-        return;
+        return std::nullopt;
       }
       ++groups_[group].minimized;
     }
@@ -172,7 +217,9 @@ class Exploration {
         if (!open_polygon_reason(c.scene).empty()) return false;  // the spec leaves it open
         ++tests;
         const auto v = oracle_.judge(c, {d.pair});
-        return v.front().has_value() && v.front()->kind == d.kind;
+        // Shrinking must keep what no modelled deviation explains, not slide into one.
+        return v.front().has_value() && v.front()->kind == d.kind &&
+               explaining_models(oracle_, c, *v.front()).empty();
       } catch (const std::exception&) {
         return false;
       }
@@ -190,6 +237,14 @@ class Exploration {
     }
     Signature sig{d.pair.label(), d.kind, state_keys(m.doc)};
     const std::string known = known_.recognise(sig, oracle_, options_.minimize);
+    record(sig, known, m.doc, doc, std::move(final_d), index, seed, tests, group);
+    return m.doc;
+  }
+
+  // A hit under its signature: a new finding, or one more scene of an existing one.
+  void record(const Signature& sig, const std::string& known, const CaseNode& minimized,
+              const CaseNode& doc, Disagreement final_d, std::uint64_t index, std::uint64_t seed,
+              long tests, const std::string& group) {
     std::lock_guard<std::mutex> lock(mutex_);
     result_.stats.minimize_comparisons += tests;
     std::size_t at = 0;
@@ -198,12 +253,12 @@ class Exploration {
       Finding f;
       f.signature = sig;
       f.known = known;
-      f.minimized = m.doc;
+      f.minimized = minimized;
       f.original = doc;
       f.disagreement = std::move(final_d);
       f.scene_index = index;
       f.scene_seed = seed;
-      f.minimize_tests = m.tests;
+      f.minimize_tests = static_cast<int>(tests);
       result_.findings.push_back(std::move(f));
     }
     Finding& f = result_.findings[at];
@@ -211,6 +266,38 @@ class Exploration {
     ++f.minimized_hits;
     if (f.scene_indices.size() < 8) f.scene_indices.push_back(index);
     groups_[group].finding = at;
+  }
+
+  // A hit that modelled deviations explain: one finding per pair and set of models, not
+  // minimized (the model's recorded case is its small form), counted apart as known.
+  void explained(const CaseNode& doc, const Disagreement& d,
+                 const std::vector<const DeviationModel*>& models, std::uint64_t index,
+                 std::uint64_t seed) {
+    const std::string names = model_names(models);
+    Signature sig{d.pair.label(), d.kind, {"modelled=" + names}};
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++result_.stats.hits;
+    ++result_.stats.explained_hits;
+    std::size_t at = 0;
+    while (at < result_.findings.size() && result_.findings[at].signature != sig) ++at;
+    if (at == result_.findings.size()) {
+      Finding f;
+      f.signature = sig;
+      std::string records;
+      for (const DeviationModel* m : models)
+        records += (records.empty() ? "" : ", ") + std::string(m->record);
+      f.known = "modelled deviation " + names + " (recorded in " + records + ")";
+      f.minimized = doc;
+      f.minimized.erase("description");
+      f.original = doc;
+      f.disagreement = d;
+      f.scene_index = index;
+      f.scene_seed = seed;
+      result_.findings.push_back(std::move(f));
+    }
+    Finding& f = result_.findings[at];
+    ++f.hits;
+    if (f.scene_indices.size() < 8) f.scene_indices.push_back(index);
   }
 
   struct Group {

@@ -57,7 +57,8 @@ struct ExploreStats {
   long open_scenes = 0;
   long comparisons = 0;  // scene x pair verdicts, minimizing excluded
   long minimize_comparisons = 0;
-  long hits = 0;  // disagreeing verdicts
+  long hits = 0;            // disagreeing verdicts
+  long explained_hits = 0;  // of those, explained by modelled deviations (deviation_models.h)
   double seconds = 0;
   std::size_t coverage_reached = 0;
   std::size_t coverage_total = 0;

@@ -128,13 +128,16 @@ std::string write_explore_report(ExploreResult& result, const ExploreOptions& op
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 "Seed %llu, %.0f s on %d thread(s): %ld scenes (%.2f/s), %ld comparisons "
-                "(%.1f/s) and %ld more while minimizing, %ld disagreeing verdicts, %ld scenes "
-                "the loader refused, %ld not judged (a non-convex polygon, which spec 2.6.1 "
-                "leaves open). Coverage of state values: %zu of %zu.\n\n",
+                "(%.1f/s) and %ld more while minimizing, %ld disagreeing verdicts (%ld of them "
+                "explained by modelled Mesa deviations), %ld scenes the loader refused, %ld not "
+                "judged (a non-convex polygon or a clipped smooth one, whose picture spec 2.6.1 "
+                "and 3.5.1 leave open). Coverage of state "
+                "values: %zu of %zu.\n\n",
                 static_cast<unsigned long long>(options.seed), s.seconds, options.jobs, s.scenes,
                 s.scenes / std::max(s.seconds, 1e-3), s.comparisons,
                 s.comparisons / std::max(s.seconds, 1e-3), s.minimize_comparisons, s.hits,
-                s.invalid_scenes, s.open_scenes, s.coverage_reached, s.coverage_total);
+                s.explained_hits, s.invalid_scenes, s.open_scenes, s.coverage_reached,
+                s.coverage_total);
   md += buf;
   if (!s.first_invalid.empty()) md += "First refused scene: `" + s.first_invalid + "`\n\n";
   md +=
@@ -203,14 +206,15 @@ std::string explore_summary(const ExploreResult& result) {
   const ExploreStats& s = result.stats;
   long known = 0;
   for (const Finding& f : result.findings) known += f.known.empty() ? 0 : 1;
-  char buf[400];
+  char buf[512];
   std::snprintf(
       buf, sizeof buf,
-      "%ld scenes, %ld comparisons in %.0f s (%.1f/s), %ld hits, %zu findings in %zu families "
-      "across submit paths (%ld new, %ld known deviations), %ld scenes refused, %ld not judged "
-      "(non-convex), coverage %zu/%zu\n",
+      "%ld scenes, %ld comparisons in %.0f s (%.1f/s), %ld hits (%ld explained by modelled "
+      "deviations), %zu findings in %zu families across submit paths (%ld new, %ld known "
+      "deviations), %ld scenes refused, %ld not judged (left open by the spec), coverage "
+      "%zu/%zu\n",
       s.scenes, s.comparisons, s.seconds, s.comparisons / std::max(s.seconds, 1e-3), s.hits,
-      result.findings.size(), family_count(result.findings),
+      s.explained_hits, result.findings.size(), family_count(result.findings),
       static_cast<long>(result.findings.size()) - known, known, s.invalid_scenes, s.open_scenes,
       s.coverage_reached, s.coverage_total);
   std::string out = buf;

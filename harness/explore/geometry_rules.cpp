@@ -1,5 +1,6 @@
 #include "harness/explore/geometry_rules.h"
 
+#include <cmath>
 #include <vector>
 
 namespace glc {
@@ -44,28 +45,36 @@ std::string open_polygon_reason(const Scene& scene) {
     const Draw& draw = scene.draws[d];
     const glm::dmat4 clip_from_object = draw.projection * draw.modelview;
     std::vector<glm::dvec2> window;
+    std::vector<bool> outside;  // beyond the clip volume (spec 2.12)
     bool behind = false;
     for (const Vertex& v : draw.vertices) {
       const glm::dvec4 c = clip_from_object * v.position;
       behind = behind || c.w <= 0;
+      outside.push_back(!(std::abs(c.x) <= c.w && std::abs(c.y) <= c.w && std::abs(c.z) <= c.w));
       // Window x and y up to the viewport's scale, which keeps convexity as long as the
       // aspect is positive.
       window.push_back(c.w > 0 ? glm::dvec2(c.x / c.w * scene.width, c.y / c.w * scene.height)
                                : glm::dvec2(0));
     }
     std::vector<std::vector<glm::dvec2>> polygons;
+    bool clipped = false;  // some polygon has a vertex outside the clip volume
     const std::size_t n = window.size();
     switch (draw.primitive) {
       case Primitive::quads:
-        for (std::size_t i = 0; i + 4 <= n; i += 4)
+        for (std::size_t i = 0; i + 4 <= n; i += 4) {
           polygons.push_back({window[i], window[i + 1], window[i + 2], window[i + 3]});
+          clipped = clipped || outside[i] || outside[i + 1] || outside[i + 2] || outside[i + 3];
+        }
         break;
       case Primitive::quad_strip:
-        for (std::size_t i = 0; i + 4 <= n; i += 2)
+        for (std::size_t i = 0; i + 4 <= n; i += 2) {
           polygons.push_back({window[i], window[i + 1], window[i + 3], window[i + 2]});
+          clipped = clipped || outside[i] || outside[i + 1] || outside[i + 2] || outside[i + 3];
+        }
         break;
       case Primitive::polygon:
         if (n > 3) polygons.push_back(window);
+        for (std::size_t i = 0; n > 3 && i < n; ++i) clipped = clipped || outside[i];
         break;
       default:
         break;
@@ -75,6 +84,11 @@ std::string open_polygon_reason(const Scene& scene) {
     if (behind) return where + ": a polygon vertex has clip w <= 0";
     for (const auto& p : polygons)
       if (!convex_or_empty(p)) return where + ": a polygon is not convex in window space";
+    // Spec 3.5.1 lets a polygon of more than three vertices take any convex combination of its
+    // vertices' values; the reference models each driver's split of a whole quad or polygon, but
+    // not how a driver triangulates what clipping (2.12) leaves of one.
+    if (clipped && draw.state.shade_model == ShadeModel::smooth)
+      return where + ": a smooth-shaded polygon of more than three vertices is clipped";
   }
   return {};
 }

@@ -3,6 +3,7 @@
 #include <map>
 
 #include "harness/backends/catalog.h"
+#include "harness/backends/reference_backend.h"
 #include "harness/builtins/builtin_check.h"
 #include "harness/isolation/isolated_render.h"
 #include "harness/isolation/render_info.h"
@@ -125,6 +126,18 @@ std::vector<std::optional<Disagreement>> RenderingOracle::judge(
     }
   }
   return out;
+}
+
+std::optional<Image> RenderingOracle::render_expected_with(const LoadedCase& loaded,
+                                                           const CheckPair& pair,
+                                                           const ModelledDeviations& deviations) {
+  const RenderVariant& v = pair.expected;
+  std::unique_ptr<Backend> reference =
+      make_reference_backend(v.backend, v.coverage_profile(), {}, deviations);
+  if (!reference) return std::nullopt;
+  RenderResult r = reference->render(loaded.scene);
+  if (r.failure || !r.image) return std::nullopt;
+  return std::move(*r.image);
 }
 
 }  // namespace glc

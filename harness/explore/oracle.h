@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "harness/explore/check_pair.h"
+#include "reference_impl/modelled_deviations.h"
 
 namespace glc {
 
@@ -17,6 +18,12 @@ class Oracle {
   // backend that does not support the scene).
   virtual std::vector<std::optional<Disagreement>> judge(const LoadedCase& loaded,
                                                          const std::vector<CheckPair>& pairs) = 0;
+  // The pair's expected side, a reference variant, rendered with `deviations`
+  // (deviation_models.h); nullopt when this oracle cannot (the default) or the render failed.
+  virtual std::optional<Image> render_expected_with(const LoadedCase&, const CheckPair&,
+                                                    const ModelledDeviations&) {
+    return std::nullopt;
+  }
 };
 
 // The real one. Each variant renders once per call and is shared by the pairs that use it.
@@ -28,6 +35,8 @@ class RenderingOracle : public Oracle {
  public:
   std::vector<std::optional<Disagreement>> judge(const LoadedCase& loaded,
                                                  const std::vector<CheckPair>& pairs) override;
+  std::optional<Image> render_expected_with(const LoadedCase& loaded, const CheckPair& pair,
+                                            const ModelledDeviations& deviations) override;
 };
 
 // The comparer's verdict on two images as a disagreement, or nullopt when they agree.

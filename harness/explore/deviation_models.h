@@ -1,0 +1,35 @@
+// The Mesa deviations the reference can model (reference_impl/modelled_deviations.h), one row
+// each: the name explore reports, the recorded case whose known deviations give the evidence,
+// and the flags. A disagreement of a fixed-function Mesa backend is explained by a set of them
+// when the reference with those deviations agrees with the backend by the comparer's own rules
+// (docs/explore.md "Explained by a modelled deviation"): then every pixel of the difference is
+// accounted for, whatever state keys the scene holds.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "harness/explore/oracle.h"
+#include "reference_impl/modelled_deviations.h"
+
+namespace glc {
+
+struct DeviationModel {
+  std::string_view name{};    // "zero-shininess-lit"
+  std::string_view record{};  // the case that records it, "extremes/shininess_0_spot"
+  ModelledDeviations deviations{};
+};
+
+const std::vector<DeviationModel>& deviation_models();
+
+// The fewest models (in table order) whose reference agrees with d's actual image, or none when
+// even all of them together do not, or d is not an image disagreement of a fixed-function Mesa
+// backend. Each try is one in-process reference render.
+std::vector<const DeviationModel*> explaining_models(Oracle& oracle, const LoadedCase& loaded,
+                                                     const Disagreement& d);
+
+// "zero-shininess-lit + strict-spot-cone".
+std::string model_names(const std::vector<const DeviationModel*>& models);
+
+}  // namespace glc

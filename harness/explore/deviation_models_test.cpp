@@ -1,0 +1,73 @@
+// Each modelled deviation is checked against the driver on the case that records it: the plain
+// reference disagrees with Mesa there, the reference with the deviation agrees by the
+// comparer's own rules, and explaining_models() names exactly that deviation.
+#include "harness/explore/deviation_models.h"
+
+#include <filesystem>
+
+#include <catch2/catch.hpp>
+
+#include "harness/backends/catalog.h"
+#include "harness/explore/check_pair.h"
+
+namespace glc {
+namespace {
+
+namespace fs = std::filesystem;
+
+LoadedCase record_case(std::string_view record) {
+  const fs::path path = fs::path(GLC_SOURCE_DIR) / "cases" / (std::string(record) + ".yaml");
+  return load_case(path.string(), (fs::path(GLC_SOURCE_DIR) / "cases").string(),
+                   backend_vocabulary());
+}
+
+CheckPair pair_for(const std::string& actual) {
+  CheckPair p;
+  p.expected = modelling_variant(modelling_reference(actual).backend, actual);
+  p.actual = modelling_variant(actual, p.expected.backend);
+  return p;
+}
+
+TEST_CASE("every modelled deviation reproduces the driver on its recorded case") {
+  RenderingOracle oracle;
+  for (const DeviationModel& model : deviation_models()) {
+    const LoadedCase loaded = record_case(model.record);
+    for (const std::string backend : {"osmesa", "osmesa-softpipe", "egl@arrays"}) {
+      INFO(model.name << " on " << backend);
+      const CheckPair pair = pair_for(backend);
+      const std::optional<Disagreement> d = oracle.judge(loaded, {pair}).front();
+      REQUIRE(d.has_value());  // the record is live: the spec's picture is not the driver's
+      REQUIRE(d->kind == "image");
+      const std::optional<Image> modelled =
+          oracle.render_expected_with(loaded, pair, model.deviations);
+      REQUIRE(modelled.has_value());
+      CHECK_FALSE(compare_images(pair, *modelled, *d->actual_image).has_value());
+      const std::vector<const DeviationModel*> explained = explaining_models(oracle, loaded, *d);
+      REQUIRE(explained.size() == 1);
+      CHECK(explained.front()->name == model.name);
+    }
+  }
+}
+
+TEST_CASE("a disagreement no model accounts for is not explained") {
+  // A planted difference: the actual image is the reference's with one pixel changed.
+  RenderingOracle oracle;
+  const LoadedCase loaded = record_case("extremes/shininess_0_spot");
+  CheckPair pair = pair_for("osmesa");
+  Disagreement d;
+  d.pair = pair;
+  d.kind = "image";
+  std::optional<Image> spec = oracle.render_expected_with(loaded, pair, {});
+  REQUIRE(spec.has_value());
+  Image changed = *spec;
+  const std::size_t centre = (static_cast<std::size_t>(16) * changed.width + 16) * 4;
+  changed.rgba8[centre] = 100;
+  d.actual_image = changed;
+  CHECK(explaining_models(oracle, loaded, d).empty());
+  // Nor is a GLSL backend's disagreement: the models are of Mesa's fixed function.
+  d.pair = pair_for("glsl-gouraud");
+  CHECK(explaining_models(oracle, loaded, d).empty());
+}
+
+}  // namespace
+}  // namespace glc
