@@ -113,12 +113,18 @@ void FastFragments<Real>::flush(const FastTriangle<Real>& t) {
   int n = 0;
   for (int i = 0; i < count; ++i) {
     const std::size_t p = target_.index(block_.x[i], block_.y[i]);
+    bool tie = false;
     if (draw_.depth_test) {
       const std::uint32_t z =
           depth24(la[i] * a.z + lb[i] * b.z + lc[i] * c.z, draw_.depth_rounding);
-      if (!depth_test_less(z, target_.depth[p])) continue;
+      tie = depth_tie(z, target_.depth[p]);
+      if (!depth_test_less(z, target_.depth[p])) {
+        if (tie) target_.undefined[p] = 1;  // as render.cpp: a GL may have kept it
+        continue;
+      }
       target_.depth[p] = z;
     }
+    kept_tie_[n] = tie ? 1 : 0;
     at[n] = p;
     abc[0][n] = la[i];
     abc[1][n] = lb[i];
@@ -127,7 +133,7 @@ void FastFragments<Real>::flush(const FastTriangle<Real>& t) {
   if (n == 0) return;
   if (draw_.flat) {
     const RVec4<Real>& f = t.flat_color;
-    for (int j = 0; j < n; ++j) write(at[j], f.r, f.g, f.b, f.a, t.flat_undefined);
+    for (int j = 0; j < n; ++j) write(at[j], f.r, f.g, f.b, f.a, t.flat_undefined || kept_tie_[j]);
     return;
   }
   // perspective_weights() (spec 3.5.1): q_i = abc_i / w_i, k_i = q_i / (q_a + q_b + q_c).
@@ -171,7 +177,7 @@ void FastFragments<Real>::shade_gouraud(const FastTriangle<Real>& t,
     sum[3][j] =
         clamp01(k[0][j] * a.varyings[pa] + k[1][j] * b.varyings[pa] + k[2][j] * c.varyings[pa]);
   for (int j = 0; j < count; ++j)
-    write(at[j], sum[0][j], sum[1][j], sum[2][j], sum[3][j], undefined);
+    write(at[j], sum[0][j], sum[1][j], sum[2][j], sum[3][j], undefined || kept_tie_[j]);
 }
 
 // shade_phong(): the interpolated normal renormalized, then the lighting equation at the
@@ -228,7 +234,8 @@ void FastFragments<Real>::shade_phong(const FastTriangle<Real>& t,
     }
   }
   lighting_(*draw_.setup, l, count, t.back_colors);
-  for (int j = 0; j < count; ++j) write(at[j], l.r[j], l.g[j], l.b[j], l.a[j], l.undefined[j]);
+  for (int j = 0; j < count; ++j)
+    write(at[j], l.r[j], l.g[j], l.b[j], l.a[j], l.undefined[j] || kept_tie_[j]);
 }
 
 template class FastFragments<float>;

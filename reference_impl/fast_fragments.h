@@ -71,6 +71,7 @@ class FastFragments {
   std::vector<std::uint8_t> row_;  // one row's coverage
   Block block_;
   PhongLanes<Real> phong_lanes_;
+  std::array<std::uint8_t, kLanes> kept_tie_{};  // of the kept fragments: a depth tie
 };
 
 }  // namespace glc

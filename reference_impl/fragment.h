@@ -75,4 +75,17 @@ inline bool depth_test_less(std::uint32_t incoming, std::uint32_t stored) {
   return incoming < stored;
 }
 
+// Depths this close (in units of 2^-24) compare either way in a GL: window z is interpolated in
+// the implementation's precision (spec 2.1.1: "accurate to about 1 part in 10^5"; llvmpipe uses
+// float, whose plane equation and conversion each round by about one unit near z = 1), and two
+// primitives covering a pixel at one depth (coplanar draws, a silhouette) are not required to
+// produce the same value (the invariance rules of appendix A are for one primitive). A depth test
+// between such depths makes the pixel undefined; a later fragment decided clearly makes it
+// defined again.
+inline constexpr std::uint32_t kDepthTieUnits = 4;
+
+inline bool depth_tie(std::uint32_t incoming, std::uint32_t stored) {
+  return (incoming > stored ? incoming - stored : stored - incoming) <= kDepthTieUnits;
+}
+
 }  // namespace glc

@@ -191,15 +191,20 @@ class DrawRenderer {
                 int x, int y) {
     const std::array<Real, 3> abc = barycentric(tri, Real(x) + Real(0.5), Real(y) + Real(0.5));
     const std::size_t at = fb_.index(x, y);
+    bool tie = false;
     if (draw_.state.enable.depth_test) {
       const std::uint32_t z =
           to_depth24(interpolate_depth(tri, abc), options_.coverage.depth_rounding);
-      if (!depth_test_less(z, fb_.depth[at])) return;
+      tie = depth_tie(z, fb_.depth[at]);
+      if (!depth_test_less(z, fb_.depth[at])) {
+        if (tie) fb_.undefined[at] = 1;  // a GL may have kept this fragment
+        return;
+      }
       fb_.depth[at] = z;
     }
     bool undefined = false;
     fb_.color[at] = shade(tri, w, abc, undefined);
-    fb_.undefined[at] = undefined ? 1 : 0;
+    fb_.undefined[at] = undefined || tie ? 1 : 0;
   }
 
   RVec4<Real> shade(const std::array<const WindowVertex<Real>*, 3>& tri,

@@ -222,6 +222,28 @@ TEST_CASE("depth is stored with the profile's rounding", "[render]") {
   CHECK(px(render(s, o), 8, 6)[0] == 255);
 }
 
+TEST_CASE("a depth test between depths within kDepthTieUnits leaves the pixel undefined",
+          "[render]") {
+  // Two coplanar triangles: equal depths, so which one a GL keeps is not determined (the test
+  // passes or fails on the implementation's interpolation); a third clearly nearer one decides
+  // the pixel again. The same on both paths.
+  for (const RenderPath path : {RenderPath::fast, RenderPath::straightforward}) {
+    Scene s = empty_scene(32, 32);
+    s.draws = {flat_triangle(0.2, {1, 0, 0, 1}), flat_triangle(0.2, {0, 1, 0, 1})};
+    RenderOptions o;
+    o.path = path;
+    const Image tie = render(s, o);
+    REQUIRE(!tie.undefined_mask.empty());
+    CHECK(tie.undefined_mask[tie.index(16, 12)] == 1);
+    CHECK(px(tie, 16, 12)[0] == 255);  // the reference's exact LESS keeps the first
+    CHECK(tie.undefined_mask[tie.index(1, 30)] == 0);  // outside both: only the clear value
+    s.draws.push_back(flat_triangle(-0.5, {0, 0, 1, 1}));
+    const Image decided = render(s, o);
+    CHECK(decided.undefined_mask[decided.index(16, 12)] == 0);
+    CHECK(px(decided, 16, 12)[2] == 255);
+  }
+}
+
 // A counter-clockwise triangle on the left half, a clockwise one on the right half.
 Scene two_windings(bool two_side) {
   Scene s = empty_scene(64, 32);
