@@ -25,6 +25,11 @@ struct ModelledDeviations {
   // is multiplied by att_i spot_i even where that is 0 (an infinite power times 0 is NaN).
   // Recorded in cases/extremes/shininess_0_attenuated.yaml and shininess_0_spot.yaml.
   bool zero_shininess_lit = false;
+  // zero_shininess_lit for the scene's first draw only. Measured: through glBegin/glEnd, with
+  // glMaterial sent before every draw as the replay does, only the first draw shows it; once a
+  // primitive has been drawn, Mesa's state key sees the material as a per-vertex input and takes
+  // the ordinary path. Client arrays, buffer objects and display lists show it on every draw.
+  bool zero_shininess_lit_first_draw_only = false;
 
   bool any() const { return vp_from_undivided_vertex || strict_spot_cone || zero_shininess_lit; }
   bool operator==(const ModelledDeviations&) const = default;

@@ -283,7 +283,11 @@ RenderTarget<Real> render_in(const Scene& scene, const RenderOptions& options, b
           ? KeptColor::rgba8
           : KeptColor::real;
   RenderTarget<Real> fb(scene, options.coverage, kept);
-  for (const Draw& draw : scene.draws) DrawRenderer<Real>(draw, scene, options, fb).run();
+  RenderOptions later = options;  // the options of every draw but the first
+  if (options.deviations.zero_shininess_lit_first_draw_only)
+    later.deviations.zero_shininess_lit = false;
+  for (std::size_t i = 0; i < scene.draws.size(); ++i)
+    DrawRenderer<Real>(scene.draws[i], scene, i == 0 ? options : later, fb).run();
   return fb;
 }
 

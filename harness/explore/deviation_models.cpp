@@ -3,29 +3,32 @@
 #include "harness/backends/catalog.h"
 
 namespace glc {
-namespace {
 
-ModelledDeviations combined(const std::vector<const DeviationModel*>& models) {
+const std::vector<DeviationModel>& deviation_models() {
+  static const std::vector<DeviationModel> models = {
+      {"vp-from-undivided-vertex",
+       {"lights/vertex_w_positional"},
+       {.vp_from_undivided_vertex = true}},
+      {"strict-spot-cone", {"extremes/spot_cutoff_0_on_axis"}, {.strict_spot_cone = true}},
+      {"zero-shininess-lit",
+       {"extremes/shininess_0_spot", "extremes/shininess_0_attenuated",
+        "extremes/shininess_0_outside_cone", "extremes/shininess_0_spot_two_draws"},
+       {.zero_shininess_lit = true}},
+  };
+  return models;
+}
+
+ModelledDeviations deviations_for(const std::vector<const DeviationModel*>& models,
+                                  const std::string& actual_backend) {
+  const std::optional<SubmitName> submit = parse_submit_name(actual_backend);
   ModelledDeviations all;
+  all.zero_shininess_lit_first_draw_only = !submit || submit->path == SubmitPath::immediate;
   for (const DeviationModel* m : models) {
     all.vp_from_undivided_vertex |= m->deviations.vp_from_undivided_vertex;
     all.strict_spot_cone |= m->deviations.strict_spot_cone;
     all.zero_shininess_lit |= m->deviations.zero_shininess_lit;
   }
   return all;
-}
-
-}  // namespace
-
-const std::vector<DeviationModel>& deviation_models() {
-  static const std::vector<DeviationModel> models = {
-      {"vp-from-undivided-vertex",
-       "lights/vertex_w_positional",
-       {.vp_from_undivided_vertex = true}},
-      {"strict-spot-cone", "extremes/spot_cutoff_0_on_axis", {.strict_spot_cone = true}},
-      {"zero-shininess-lit", "extremes/shininess_0_spot", {.zero_shininess_lit = true}},
-  };
-  return models;
 }
 
 std::vector<const DeviationModel*> explaining_models(Oracle& oracle, const LoadedCase& loaded,
@@ -35,7 +38,7 @@ std::vector<const DeviationModel*> explaining_models(Oracle& oracle, const Loade
     return {};
   const auto agrees = [&](const std::vector<const DeviationModel*>& models) {
     const std::optional<Image> expected =
-        oracle.render_expected_with(loaded, d.pair, combined(models));
+        oracle.render_expected_with(loaded, d.pair, deviations_for(models, d.pair.actual.backend));
     return expected && !compare_images(d.pair, *expected, *d.actual_image);
   };
   std::vector<const DeviationModel*> set;
@@ -51,6 +54,13 @@ std::vector<const DeviationModel*> explaining_models(Oracle& oracle, const Loade
       ++i;
   }
   return set;
+}
+
+bool records_a_model(std::string_view case_name) {
+  for (const DeviationModel& m : deviation_models())
+    for (const std::string_view r : m.records)
+      if (r == case_name) return true;
+  return false;
 }
 
 std::string model_names(const std::vector<const DeviationModel*>& models) {

@@ -16,8 +16,8 @@
 namespace glc {
 
 struct DeviationModel {
-  std::string_view name{};    // "zero-shininess-lit"
-  std::string_view record{};  // the case that records it, "extremes/shininess_0_spot"
+  std::string_view name{};                  // "zero-shininess-lit"
+  std::vector<std::string_view> records{};  // the cases that record it, "extremes/shininess_0_spot"
   ModelledDeviations deviations{};
 };
 
@@ -28,6 +28,15 @@ const std::vector<DeviationModel>& deviation_models();
 // backend. Each try is one in-process reference render.
 std::vector<const DeviationModel*> explaining_models(Oracle& oracle, const LoadedCase& loaded,
                                                      const Disagreement& d);
+
+// The reference's flags for `models` when compared with `actual_backend`: through glBegin/glEnd
+// Mesa shows zero_shininess_lit on the first draw only (modelled_deviations.h).
+ModelledDeviations deviations_for(const std::vector<const DeviationModel*>& models,
+                                  const std::string& actual_backend);
+
+// Whether `case_name` records a modelled deviation. Such a record is recognised only by its
+// model (a whole-image agreement), never by the state keys a finding shares with it.
+bool records_a_model(std::string_view case_name);
 
 // "zero-shininess-lit + strict-spot-cone".
 std::string model_names(const std::vector<const DeviationModel*>& models);

@@ -31,21 +31,22 @@ CheckPair pair_for(const std::string& actual) {
 TEST_CASE("every modelled deviation reproduces the driver on its recorded case") {
   RenderingOracle oracle;
   for (const DeviationModel& model : deviation_models()) {
-    const LoadedCase loaded = record_case(model.record);
-    for (const std::string backend : {"osmesa", "osmesa-softpipe", "egl@arrays"}) {
-      INFO(model.name << " on " << backend);
-      const CheckPair pair = pair_for(backend);
-      const std::optional<Disagreement> d = oracle.judge(loaded, {pair}).front();
-      REQUIRE(d.has_value());  // the record is live: the spec's picture is not the driver's
-      REQUIRE(d->kind == "image");
-      const std::optional<Image> modelled =
-          oracle.render_expected_with(loaded, pair, model.deviations);
-      REQUIRE(modelled.has_value());
-      CHECK_FALSE(compare_images(pair, *modelled, *d->actual_image).has_value());
-      const std::vector<const DeviationModel*> explained = explaining_models(oracle, loaded, *d);
-      REQUIRE(explained.size() == 1);
-      CHECK(explained.front()->name == model.name);
-    }
+    for (const std::string_view record : model.records)
+      for (const std::string backend : {"osmesa", "osmesa-softpipe", "egl@arrays"}) {
+        const LoadedCase loaded = record_case(record);
+        INFO(model.name << " on " << backend << ", " << record);
+        const CheckPair pair = pair_for(backend);
+        const std::optional<Disagreement> d = oracle.judge(loaded, {pair}).front();
+        REQUIRE(d.has_value());  // the record is live: the spec's picture is not the driver's
+        REQUIRE(d->kind == "image");
+        const std::optional<Image> modelled =
+            oracle.render_expected_with(loaded, pair, deviations_for({&model}, backend));
+        REQUIRE(modelled.has_value());
+        CHECK_FALSE(compare_images(pair, *modelled, *d->actual_image).has_value());
+        const std::vector<const DeviationModel*> explained = explaining_models(oracle, loaded, *d);
+        REQUIRE(explained.size() == 1);
+        CHECK(explained.front()->name == model.name);
+      }
   }
 }
 

@@ -172,7 +172,7 @@ class Exploration {
             !explaining_models(oracle_, c, *v.front()).empty())
           continue;
         Signature sig{d.pair.label(), d.kind, state_keys(small)};
-        const std::string known = known_.recognise(sig, oracle_, options_.minimize);
+        const std::string known = recognised(sig);
         {
           std::lock_guard<std::mutex> lock(mutex_);
           ++result_.stats.hits;
@@ -236,7 +236,7 @@ class Exploration {
     } catch (const std::exception&) {
     }
     Signature sig{d.pair.label(), d.kind, state_keys(m.doc)};
-    const std::string known = known_.recognise(sig, oracle_, options_.minimize);
+    const std::string known = recognised(sig);
     record(sig, known, m.doc, doc, std::move(final_d), index, seed, tests, group);
     return m.doc;
   }
@@ -268,6 +268,13 @@ class Exploration {
     groups_[group].finding = at;
   }
 
+  // The recorded deviation a signature is, by its keys; records of modelled deviations are left
+  // to their models (records_a_model).
+  std::string recognised(const Signature& sig) {
+    const std::string known = known_.recognise(sig, oracle_, options_.minimize);
+    return records_a_model(known.substr(0, known.find(" ("))) ? std::string() : known;
+  }
+
   // A hit that modelled deviations explain: one finding per pair and set of models, not
   // minimized (the model's recorded case is its small form), counted apart as known.
   void explained(const CaseNode& doc, const Disagreement& d,
@@ -285,7 +292,8 @@ class Exploration {
       f.signature = sig;
       std::string records;
       for (const DeviationModel* m : models)
-        records += (records.empty() ? "" : ", ") + std::string(m->record);
+        for (const std::string_view r : m->records)
+          records += (records.empty() ? "" : ", ") + std::string(r);
       f.known = "modelled deviation " + names + " (recorded in " + records + ")";
       f.minimized = doc;
       f.minimized.erase("description");
