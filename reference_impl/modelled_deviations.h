@@ -25,11 +25,14 @@ struct ModelledDeviations {
   // is multiplied by att_i spot_i even where that is 0 (an infinite power times 0 is NaN).
   // Recorded in cases/extremes/shininess_0_attenuated.yaml and shininess_0_spot.yaml.
   bool zero_shininess_lit = false;
-  // zero_shininess_lit for the scene's first draw only. Measured: through glBegin/glEnd, with
-  // glMaterial sent before every draw as the replay does, only the first draw shows it; once a
-  // primitive has been drawn, Mesa's state key sees the material as a per-vertex input and takes
-  // the ordinary path. Client arrays, buffer objects and display lists show it on every draw.
-  bool zero_shininess_lit_first_draw_only = false;
+  // The draws zero_shininess_lit applies to: draw i when bit i is set (draws past 63 follow
+  // bit 63). Measured: through glBegin/glEnd, with glMaterial sent before every draw as the
+  // replay does, a later draw may take the ordinary path, because a glMaterial that reaches Mesa
+  // while the previous draw's vertices are still buffered makes the material a per-vertex input
+  // of the state key (check_active_shininess); two quads drawn one after the other show it on the
+  // first only (extremes/shininess_0_spot_two_draws), a sphere then a triangle on both. Client
+  // arrays, buffer objects and display lists show it on every draw.
+  unsigned long long zero_shininess_lit_draws = ~0ull;
 
   bool any() const { return vp_from_undivided_vertex || strict_spot_cone || zero_shininess_lit; }
   bool operator==(const ModelledDeviations&) const = default;

@@ -283,11 +283,13 @@ RenderTarget<Real> render_in(const Scene& scene, const RenderOptions& options, b
           ? KeptColor::rgba8
           : KeptColor::real;
   RenderTarget<Real> fb(scene, options.coverage, kept);
-  RenderOptions later = options;  // the options of every draw but the first
-  if (options.deviations.zero_shininess_lit_first_draw_only)
-    later.deviations.zero_shininess_lit = false;
-  for (std::size_t i = 0; i < scene.draws.size(); ++i)
-    DrawRenderer<Real>(scene.draws[i], scene, i == 0 ? options : later, fb).run();
+  RenderOptions without = options;  // for the draws zero_shininess_lit_draws leaves out
+  without.deviations.zero_shininess_lit = false;
+  for (std::size_t i = 0; i < scene.draws.size(); ++i) {
+    const bool in =
+        (options.deviations.zero_shininess_lit_draws >> std::min<std::size_t>(i, 63)) & 1;
+    DrawRenderer<Real>(scene.draws[i], scene, in ? options : without, fb).run();
+  }
   return fb;
 }
 

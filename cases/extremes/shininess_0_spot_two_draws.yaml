@@ -1,9 +1,10 @@
 # Shows which draws Mesa's shininess-0 LIT deviation (extremes/shininess_0_spot) reaches. Two
 # quads side by side under the light of shininess_0_spot: n . VP_pli = 0.8, spot 1, specular only,
 # so spec 2.14.1 gives 255 on both. Through glBegin/glEnd, with glMaterial sent before each draw,
-# Mesa's fixed function gives the first quad 213 (0.8^0.8) and the second 255: once a primitive
-# has been drawn its state key sees the material as a per-vertex input and takes the ordinary
-# path. Through client arrays, buffer objects and display lists both quads are 213 (measured).
+# Mesa's fixed function gives the first quad 213 (0.8^0.8) and the second 255: the glMaterial
+# before the second draw arrives while the first draw's vertices are still buffered, which makes
+# the material a per-vertex input of the state key, and that takes the ordinary path. Through
+# client arrays, buffer objects and display lists both quads are 213 (measured).
 description: Two quads at shininess 0 under a spotlight are both 255.
 size: [32, 16]
 lights:

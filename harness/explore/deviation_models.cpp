@@ -18,11 +18,8 @@ const std::vector<DeviationModel>& deviation_models() {
   return models;
 }
 
-ModelledDeviations deviations_for(const std::vector<const DeviationModel*>& models,
-                                  const std::string& actual_backend) {
-  const std::optional<SubmitName> submit = parse_submit_name(actual_backend);
+ModelledDeviations deviations_for(const std::vector<const DeviationModel*>& models) {
   ModelledDeviations all;
-  all.zero_shininess_lit_first_draw_only = !submit || submit->path == SubmitPath::immediate;
   for (const DeviationModel* m : models) {
     all.vp_from_undivided_vertex |= m->deviations.vp_from_undivided_vertex;
     all.strict_spot_cone |= m->deviations.strict_spot_cone;
@@ -32,18 +29,29 @@ ModelledDeviations deviations_for(const std::vector<const DeviationModel*>& mode
 }
 
 std::vector<const DeviationModel*> explaining_models(Oracle& oracle, const LoadedCase& loaded,
-                                                     const Disagreement& d) {
+                                                     const Disagreement& d,
+                                                     unsigned long long* draws) {
   const CatalogRow* row = find_backend(d.pair.actual.backend);
   if (!row || row->kind != BackendKind::mesa_fixed_function || d.kind != "image" || !d.actual_image)
     return {};
+  const std::optional<SubmitName> submit = parse_submit_name(d.pair.actual.backend);
+  const bool immediate = !submit || submit->path == SubmitPath::immediate;
+  unsigned long long mask = ~0ull;
   const auto agrees = [&](const std::vector<const DeviationModel*>& models) {
-    const std::optional<Image> expected =
-        oracle.render_expected_with(loaded, d.pair, deviations_for(models, d.pair.actual.backend));
+    ModelledDeviations flags = deviations_for(models);
+    flags.zero_shininess_lit_draws = mask;
+    const std::optional<Image> expected = oracle.render_expected_with(loaded, d.pair, flags);
     return expected && !compare_images(d.pair, *expected, *d.actual_image);
   };
   std::vector<const DeviationModel*> set;
   for (const DeviationModel& m : deviation_models()) set.push_back(&m);
-  if (!agrees(set)) return {};
+  bool agreed = agrees(set);
+  const std::size_t n = loaded.scene.draws.size();
+  for (std::size_t k = n - 1; !agreed && immediate && k >= 1 && k < 64; --k) {
+    mask = (1ull << k) - 1;  // the first k draws
+    agreed = agrees(set);
+  }
+  if (!agreed) return {};
   // Drop every model the agreement does not need, one at a time.
   for (std::size_t i = 0; i < set.size() && set.size() > 1;) {
     std::vector<const DeviationModel*> without = set;
@@ -53,6 +61,7 @@ std::vector<const DeviationModel*> explaining_models(Oracle& oracle, const Loade
     else
       ++i;
   }
+  if (draws) *draws = mask;
   return set;
 }
 

@@ -25,14 +25,21 @@ const std::vector<DeviationModel>& deviation_models();
 
 // The fewest models (in table order) whose reference agrees with d's actual image, or none when
 // even all of them together do not, or d is not an image disagreement of a fixed-function Mesa
-// backend. Each try is one in-process reference render.
+// backend. Each try is one in-process reference render. Through glBegin/glEnd,
+// zero-shininess-lit is tried on every draw, then on the first k draws for k from the second
+// last down to one (modelled_deviations.h: which draws show it there depends on Mesa's vertex
+// buffering); `draws`, when given, gets the mask that agreed.
 std::vector<const DeviationModel*> explaining_models(Oracle& oracle, const LoadedCase& loaded,
-                                                     const Disagreement& d);
+                                                     const Disagreement& d,
+                                                     unsigned long long* draws);
+inline std::vector<const DeviationModel*> explaining_models(Oracle& oracle,
+                                                            const LoadedCase& loaded,
+                                                            const Disagreement& d) {
+  return explaining_models(oracle, loaded, d, nullptr);
+}
 
-// The reference's flags for `models` when compared with `actual_backend`: through glBegin/glEnd
-// Mesa shows zero_shininess_lit on the first draw only (modelled_deviations.h).
-ModelledDeviations deviations_for(const std::vector<const DeviationModel*>& models,
-                                  const std::string& actual_backend);
+// The reference's flags for `models` (on every draw).
+ModelledDeviations deviations_for(const std::vector<const DeviationModel*>& models);
 
 // Whether `case_name` records a modelled deviation. Such a record is recognised only by its
 // model (a whole-image agreement), never by the state keys a finding shares with it.

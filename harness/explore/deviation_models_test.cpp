@@ -39,13 +39,20 @@ TEST_CASE("every modelled deviation reproduces the driver on its recorded case")
         const std::optional<Disagreement> d = oracle.judge(loaded, {pair}).front();
         REQUIRE(d.has_value());  // the record is live: the spec's picture is not the driver's
         REQUIRE(d->kind == "image");
-        const std::optional<Image> modelled =
-            oracle.render_expected_with(loaded, pair, deviations_for({&model}, backend));
-        REQUIRE(modelled.has_value());
-        CHECK_FALSE(compare_images(pair, *modelled, *d->actual_image).has_value());
-        const std::vector<const DeviationModel*> explained = explaining_models(oracle, loaded, *d);
+        unsigned long long draws = 0;
+        const std::vector<const DeviationModel*> explained =
+            explaining_models(oracle, loaded, *d, &draws);
         REQUIRE(explained.size() == 1);
         CHECK(explained.front()->name == model.name);
+        // The two-draw record shows it on the first draw only, through glBegin/glEnd only.
+        const bool first_only = record == "extremes/shininess_0_spot_two_draws" &&
+                                parse_submit_name(backend)->path == SubmitPath::immediate;
+        CHECK(draws == (first_only ? 1ull : ~0ull));
+        ModelledDeviations flags = deviations_for({&model});
+        flags.zero_shininess_lit_draws = draws;
+        const std::optional<Image> modelled = oracle.render_expected_with(loaded, pair, flags);
+        REQUIRE(modelled.has_value());
+        CHECK_FALSE(compare_images(pair, *modelled, *d->actual_image).has_value());
       }
   }
 }
