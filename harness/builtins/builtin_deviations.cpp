@@ -58,17 +58,15 @@ bool depends_on_material(BuiltinQuantity q) {
 // Measured: Mesa applies the current colour to the material when glColor changes the colour,
 // and not when glEnable(GL_COLOR_MATERIAL) follows glMaterialfv with the colour unchanged: the
 // material built-ins then keep the glMaterialfv values. The replay sends the materials with
-// colour material off before every draw (gl_state_replay.h), so a draw after the first whose
-// colour is the previous draw's reads the glMaterial values wherever they differ from the
-// colour.
+// colour material off before every draw (gl_state_replay.h), so a draw whose colour is the
+// one already current (the previous draw's, or the initial (1, 1, 1, 1)) reads the glMaterial
+// values wherever they differ from the colour.
 bool color_material_not_reapplied(const BuiltinMember& member, const Scene& scene,
                                   std::size_t draw) {
   const Draw& d = scene.draws[draw];
   if (!d.state.enable.color_material || !depends_on_material(member.quantity)) return false;
-  // Not at the first draw: there Mesa applies the current colour (measured by explore's probe,
-  // seed 1, scenes 2968 and 3252: single draws in the default colour read the spec's values).
-  if (draw == 0) return false;
-  if (first_color(scene, draw) != first_color(scene, draw - 1)) return false;
+  const glm::vec4 previous = draw == 0 ? glm::vec4(1) : first_color(scene, draw - 1);
+  if (first_color(scene, draw) != previous) return false;
   Draw untracked;
   untracked.state = d.state;
   untracked.modelview = d.modelview;
