@@ -11,6 +11,7 @@
 #include <set>
 #include <thread>
 
+#include "harness/backends/catalog.h"
 #include "harness/explore/deviation_models.h"
 #include "harness/explore/generator.h"
 #include "harness/explore/geometry_rules.h"
@@ -146,8 +147,12 @@ class Exploration {
     // paths): a case minimized for one pair is tried on the scene's other hits first, and
     // shrunk again only for a hit it does not reproduce.
     std::vector<std::pair<std::string, CaseNode>> shrunk;  // this scene's: kind, minimized case
+    std::set<std::string> disagreeing;  // the actual backends of this scene's hits
+    for (const std::optional<Disagreement>& d : verdicts)
+      if (d) disagreeing.insert(d->pair.actual.backend);
     for (const std::optional<Disagreement>& d : verdicts) {
       if (!d) continue;
+      if (builtin_explained(loaded, *d, disagreeing, generated.doc, index, seed)) continue;
       if (reuse(shrunk, generated.doc, loaded, *d, index, seed, scratch)) continue;
       if (std::optional<CaseNode> m = hit(generated.doc, loaded, *d, index, seed, scratch))
         shrunk.emplace_back(d->kind, std::move(*m));
@@ -268,6 +273,30 @@ class Exploration {
     groups_[group].finding = at;
   }
 
+  // An image hit of a backend that reads the built-ins, where the row rendering the same program
+  // from the harness's uniforms agrees in this scene and the built-in state probe shows recorded
+  // deviations and nothing else: the difference is those deviations' (catalog.h
+  // same_program_as).
+  bool builtin_explained(const LoadedCase& loaded, const Disagreement& d,
+                         const std::set<std::string>& disagreeing, const CaseNode& doc,
+                         std::uint64_t index, std::uint64_t seed) {
+    const CatalogRow* row = find_backend(d.pair.actual.backend);
+    if (d.kind != "image" || !row || row->same_program_as.empty()) return false;
+    const std::string twin(row->same_program_as);
+    if (disagreeing.count(twin) || !std::count(backends_.begin(), backends_.end(), twin))
+      return false;
+    const std::vector<std::string> ids = oracle_.shown_builtin_deviations(loaded);
+    if (ids.empty()) return false;
+    std::string names;
+    for (const std::string& id : ids) names += (names.empty() ? "" : " + ") + id;
+    record_explained({d.pair.label(), d.kind, {"builtin=" + names}},
+                     "recorded built-in deviation " + names +
+                         " (harness/builtins/builtin_deviations.cpp; " + twin +
+                         " agrees in this scene)",
+                     doc, d, index, seed);
+    return true;
+  }
+
   // The recorded deviation a signature is, by its keys; records of modelled deviations are left
   // to their models (records_a_model).
   std::string recognised(const Signature& sig) {
@@ -281,7 +310,19 @@ class Exploration {
                  const std::vector<const DeviationModel*>& models, std::uint64_t index,
                  std::uint64_t seed) {
     const std::string names = model_names(models);
-    Signature sig{d.pair.label(), d.kind, {"modelled=" + names}};
+    std::string records;
+    for (const DeviationModel* m : models)
+      for (const std::string_view r : m->records)
+        records += (records.empty() ? "" : ", ") + std::string(r);
+    record_explained({d.pair.label(), d.kind, {"modelled=" + names}},
+                     "modelled deviation " + names + " (recorded in " + records + ")", doc, d,
+                     index, seed);
+  }
+
+  // An explained hit: one finding per signature, not minimized (the scene as generated stands
+  // for it), counted apart as known.
+  void record_explained(const Signature& sig, const std::string& known, const CaseNode& doc,
+                        const Disagreement& d, std::uint64_t index, std::uint64_t seed) {
     std::lock_guard<std::mutex> lock(mutex_);
     ++result_.stats.hits;
     ++result_.stats.explained_hits;
@@ -290,11 +331,7 @@ class Exploration {
     if (at == result_.findings.size()) {
       Finding f;
       f.signature = sig;
-      std::string records;
-      for (const DeviationModel* m : models)
-        for (const std::string_view r : m->records)
-          records += (records.empty() ? "" : ", ") + std::string(r);
-      f.known = "modelled deviation " + names + " (recorded in " + records + ")";
+      f.known = known;
       f.minimized = doc;
       f.minimized.erase("description");
       f.original = doc;

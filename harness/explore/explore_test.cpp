@@ -75,6 +75,58 @@ TEST_CASE("explore groups every hit of a planted bug under one signature") {
   CHECK(loaded.description.find("reference vs osmesa") != std::string::npos);
 }
 
+// Disagrees on glsl-phong-builtins in every scene, and on glsl-phong in scenes with lighting
+// when `twin_disagrees`; its probe "shows" one recorded built-in deviation.
+class BuiltinsOracle : public Oracle {
+ public:
+  explicit BuiltinsOracle(bool twin_disagrees) : twin_disagrees_(twin_disagrees) {}
+  std::vector<std::optional<Disagreement>> judge(const LoadedCase&,
+                                                 const std::vector<CheckPair>& pairs) override {
+    std::vector<std::optional<Disagreement>> out;
+    for (const CheckPair& p : pairs) {
+      const bool hit = p.actual.backend == "glsl-phong-builtins" ||
+                       (twin_disagrees_ && p.actual.backend == "glsl-phong");
+      if (!hit) {
+        out.emplace_back();
+        continue;
+      }
+      Disagreement d;
+      d.pair = p;
+      d.kind = "image";
+      out.push_back(d);
+    }
+    return out;
+  }
+  std::vector<std::string> shown_builtin_deviations(const LoadedCase&) override {
+    return {"mesa-half-vector-default-position"};
+  }
+
+ private:
+  bool twin_disagrees_;
+};
+
+TEST_CASE("a built-ins backend's hit is the probe's deviation when its uniform twin agrees") {
+  for (const bool twin_disagrees : {false, true}) {
+    const fs::path dir = fresh(twin_disagrees ? "builtins-twin" : "builtins");
+    ExploreOptions options;
+    options.seed = 3;
+    options.max_scenes = 6;
+    options.backends = {"glsl-phong", "glsl-phong-builtins"};
+    options.known_cases = "";
+    options.out_dir = dir.string();
+    options.minimize.max_tests = 5;
+    BuiltinsOracle oracle(twin_disagrees);
+    const ExploreResult result = explore(options, oracle, nullptr);
+    bool explained = false;
+    for (const Finding& f : result.findings)
+      explained |=
+          f.signature.keys == std::set<std::string>{"builtin=mesa-half-vector-default-position"};
+    // With the twin disagreeing too, the difference may be the program's: not explained.
+    CHECK(explained == !twin_disagrees);
+    CHECK((result.stats.explained_hits > 0) == !twin_disagrees);
+  }
+}
+
 TEST_CASE("two runs with one seed judge the same scenes") {
   CHECK(write_case_yaml(explore_scene(5, 3)) == write_case_yaml(explore_scene(5, 3)));
   CHECK(write_case_yaml(explore_scene(5, 3)) != write_case_yaml(explore_scene(6, 3)));

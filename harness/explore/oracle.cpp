@@ -1,5 +1,6 @@
 #include "harness/explore/oracle.h"
 
+#include <algorithm>
 #include <map>
 
 #include "harness/backends/catalog.h"
@@ -138,6 +139,17 @@ std::optional<Image> RenderingOracle::render_expected_with(const LoadedCase& loa
   RenderResult r = reference->render(loaded.scene);
   if (r.failure || !r.image) return std::nullopt;
   return std::move(*r.image);
+}
+
+std::vector<std::string> RenderingOracle::shown_builtin_deviations(const LoadedCase& loaded) {
+  const ReadbackOrFailure r = probe_builtin_state(loaded);
+  if (r.failure) return {};
+  const BuiltinCheck check = check_builtin_state(loaded.scene, *r.readback);
+  if (!check.shape_error.empty() || !check.mismatches.empty()) return {};
+  std::vector<std::string> ids;
+  for (const BuiltinMismatch& m : check.known)
+    if (std::find(ids.begin(), ids.end(), m.deviation) == ids.end()) ids.push_back(m.deviation);
+  return ids;
 }
 
 }  // namespace glc

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "harness/explore/check_pair.h"
@@ -24,6 +25,10 @@ class Oracle {
                                                     const ModelledDeviations&) {
     return std::nullopt;
   }
+  // The recorded built-in deviations (harness/builtins/builtin_deviations.h) the built-in state
+  // probe shows in this scene, when it shows no unexplained mismatch; empty otherwise, and from
+  // this default.
+  virtual std::vector<std::string> shown_builtin_deviations(const LoadedCase&) { return {}; }
 };
 
 // The real one. Each variant renders once per call and is shared by the pairs that use it.
@@ -37,6 +42,7 @@ class RenderingOracle : public Oracle {
                                                  const std::vector<CheckPair>& pairs) override;
   std::optional<Image> render_expected_with(const LoadedCase& loaded, const CheckPair& pair,
                                             const ModelledDeviations& deviations) override;
+  std::vector<std::string> shown_builtin_deviations(const LoadedCase& loaded) override;
 };
 
 // The comparer's verdict on two images as a disagreement, or nullopt when they agree.
