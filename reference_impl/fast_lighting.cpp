@@ -123,7 +123,7 @@ void light_at_lanes(const LightSource<Real>& L, const Lanes<Real>& Px, const Lan
             -lv.VP.x[i] * L.s_dli.x + -lv.VP.y[i] * L.s_dli.y + -lv.VP.z[i] * L.s_dli.z;
         bool u = false;
         lv.att_spot[i] *= spot_factor(PV_dot_s, L.cos_c_rli, L.s_rli, u);
-        undefined[i] |= u ? 1 : 0;
+        undefined[i] |= u || spot_edge_uncertain(PV_dot_s, L.cos_c_rli) ? 1 : 0;
       }
   }
   // Outside the cone or attenuated to nothing: the light adds nothing, not even its flags.
@@ -153,8 +153,8 @@ void add_light_lanes(FaceLanes<Real>& sum, const MaterialTerms<Real>& m, const L
     f_i[i] = (n_dot_VP != Real(0)) | mistakes.specular_without_diffuse_gate ? 1 : 0;
     // add_light's f_i_uncertain: |n . VP_pli| within 1e-5 |n| of 0 (spec 2.1.1's accuracy).
     const Real n_length = std::sqrt(nx[i] * nx[i] + ny[i] * ny[i] + nz[i] * nz[i]);
-    f_i_uncertain[i] =
-        !mistakes.specular_without_diffuse_gate && std::abs(n_dot[i]) <= Real(1e-5) * n_length;
+    f_i_uncertain[i] = !mistakes.specular_without_diffuse_gate && n_dot[i] != Real(0) &&
+                       std::abs(n_dot[i]) <= Real(1e-5) * n_length;
   }
   Lanes<Real> sr{}, sg{}, sb{};  // the specular term, zero where it is not evaluated
   // As add_light: with a zero specular colour only a normal longer than 1 can take the power

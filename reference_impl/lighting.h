@@ -20,7 +20,11 @@
 // - a zero-length normal under GL_NORMALIZE, or a singular modelview (vertex_stage.h).
 // - (n . h_i)^s_rm beyond 2^32, the largest magnitude spec 2.1.1 guarantees (a long normal
 //   without GL_NORMALIZE): even times a zero specular colour, whose product is 0 in exact
-//   arithmetic, a float GL overflows to infinity and gets NaN (beyond_guaranteed_range).
+//   arithmetic, a float GL overflows to infinity and gets NaN (beyond_guaranteed_range); also
+//   for a light with att_i spot_i = 0, which a GL multiplies after the power.
+// - f_i where n . VP_pli is within 1e-5 |n| of 0 but not 0, and spot_i where P_pli V . s_dli is
+//   within 1e-5 of cos(c_rli) but not equal to it (spec 2.1.1 asks results accurate to about 1
+//   part in 10^5, so a GL may take either side of the jump; spot_edge_uncertain).
 #pragma once
 
 #include <algorithm>
@@ -112,6 +116,15 @@ bool visible_jump(Real factor, const RVec3<Real>& s_cm_s_cli) {
   const Real largest =
       std::max({std::abs(s_cm_s_cli.r), std::abs(s_cm_s_cli.g), std::abs(s_cm_s_cli.b)});
   return std::abs(factor) * largest > Real(0.5 / 255);
+}
+
+// Whether a spot factor's cone test is within rounding of its edge: P_pli V . s_dli within
+// 1e-5 of cos(c_rli), the accuracy spec 2.1.1 asks, so that a GL may put the vertex on either
+// side and spot_i jumps between 0 and cos(c_rli)^s_rli. Exactly on the edge the spec's >= decides
+// (extremes/spot_cutoff_0_on_axis: axis-aligned unit vectors, exact in any binary arithmetic).
+template <typename Real>
+bool spot_edge_uncertain(Real PV_dot_s, Real cos_c_rli) {
+  return PV_dot_s != cos_c_rli && std::abs(PV_dot_s - cos_c_rli) <= Real(1e-5);
 }
 
 // spot_factor, or 0 on the cone's edge under the modelled strict_spot_cone deviation.

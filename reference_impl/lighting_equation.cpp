@@ -88,9 +88,11 @@ LightAtVertex<Real> light_at_vertex(const LightSource<Real>& L, const VertexPoin
   LightAtVertex<Real> out{VP.unit, Real(1), !VP.defined};
   if (L.attenuated) out.att_spot = attenuation_factor(VP.distance, L.k0, L.k1, L.k2, out.undefined);
   // P_pli V, from the light to the vertex, is -VP_pli.
-  if (L.spot)
-    out.att_spot *=
-        spot_factor_as(d, glm::dot(-VP.unit, L.s_dli), L.cos_c_rli, L.s_rli, out.undefined);
+  if (L.spot) {
+    const Real PV_dot_s = glm::dot(-VP.unit, L.s_dli);
+    out.att_spot *= spot_factor_as(d, PV_dot_s, L.cos_c_rli, L.s_rli, out.undefined);
+    out.undefined = out.undefined || spot_edge_uncertain(PV_dot_s, L.cos_c_rli);
+  }
   return out;
 }
 
@@ -155,8 +157,10 @@ void add_light(FaceSum<Real>& sum, const MaterialTerms<Real>& m, const LightSour
   // f_i jumps at n . VP_pli = 0, and spec 2.1.1 asks only that results be "accurate to about 1
   // part in 10^5": within that of 0 a GL may take either side, so where the jump is visible
   // (more than half an 8-bit step) the colour is undefined.
+  const Real n_dot_unclamped = glm::dot(n, lv.VP_pli);
   const bool f_i_uncertain = !mistakes.specular_without_diffuse_gate &&
-                             std::abs(glm::dot(n, lv.VP_pli)) <= Real(1e-5) * glm::length(n);
+                             n_dot_unclamped != Real(0) &&
+                             std::abs(n_dot_unclamped) <= Real(1e-5) * glm::length(n);
   if (mesa_zero_shininess) {
     // Mesa multiplies even a zero light product, so an infinite power gives NaN.
     specular = mesa_zero_shininess_specular(glm::dot(n, lv.VP_pli)) * s_cm_s_cli;
@@ -235,8 +239,10 @@ LitColors<Real> lit(const LightingSetup<Real>& s, const RVec4<Real>& eye_positio
     const LightAtVertex<Real> lv = light_at_vertex(L, V, s.deviations);
     undefined = undefined || lv.undefined;
     const bool mesa_zero_shininess = zero_shininess_lit<Real, kTwoSide>(s, front, back, L);
-    // Outside the cone or attenuated to nothing (Mesa multiplies by the 0 all the same).
-    if (lv.att_spot == Real(0) && !mesa_zero_shininess) continue;
+    // Outside the cone or attenuated to nothing (Mesa multiplies by the 0 all the same). With a
+    // normal longer than 1 the light still runs, for beyond_guaranteed_range: a GL computes the
+    // power before multiplying it by att_i spot_i = 0.
+    if (lv.att_spot == Real(0) && !mesa_zero_shininess && !(glm::dot(n, n) > Real(1))) continue;
     add_light<Real, kSeparateSpecular, kReflection>(front_sum, front, L, lv, n, VP_e, s.mistakes,
                                                     mesa_zero_shininess, undefined);
     // Spec 2.14.1: the back colour uses the back material and the normal -n.

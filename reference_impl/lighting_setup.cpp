@@ -43,9 +43,12 @@ LightSource<Real> light_source(const Light& l, bool spot, bool attenuated,
   const Direction<Real> VP = direction_between(Point<Real>{RVec4<Real>(0, 0, 0, 1)}, L.P_pli);
   L.VP_directional = VP.unit;
   L.directional_undefined = !VP.defined || (spot && L.spot_direction_zero);
-  if (spot)
-    L.directional_att_spot = spot_factor_as(deviations, glm::dot(-VP.unit, L.s_dli), L.cos_c_rli,
-                                            L.s_rli, L.directional_undefined);
+  if (spot) {
+    const Real PV_dot_s = glm::dot(-VP.unit, L.s_dli);
+    L.directional_att_spot =
+        spot_factor_as(deviations, PV_dot_s, L.cos_c_rli, L.s_rli, L.directional_undefined);
+    L.directional_undefined = L.directional_undefined || spot_edge_uncertain(PV_dot_s, L.cos_c_rli);
+  }
   return L;
 }
 

@@ -235,7 +235,7 @@ TEST_CASE("a depth test between depths within kDepthTieUnits leaves the pixel un
     const Image tie = render(s, o);
     REQUIRE(!tie.undefined_mask.empty());
     CHECK(tie.undefined_mask[tie.index(16, 12)] == 1);
-    CHECK(px(tie, 16, 12)[0] == 255);  // the reference's exact LESS keeps the first
+    CHECK(px(tie, 16, 12)[0] == 255);                  // the reference's exact LESS keeps the first
     CHECK(tie.undefined_mask[tie.index(1, 30)] == 0);  // outside both: only the clear value
     s.draws.push_back(flat_triangle(-0.5, {0, 0, 1, 1}));
     const Image decided = render(s, o);
