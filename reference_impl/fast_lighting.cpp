@@ -153,8 +153,8 @@ void add_light_lanes(FaceLanes<Real>& sum, const MaterialTerms<Real>& m, const L
     f_i[i] = (n_dot_VP != Real(0)) | mistakes.specular_without_diffuse_gate ? 1 : 0;
     // add_light's f_i_uncertain: |n . VP_pli| within 1e-5 |n| of 0 (spec 2.1.1's accuracy).
     const Real n_length = std::sqrt(nx[i] * nx[i] + ny[i] * ny[i] + nz[i] * nz[i]);
-    f_i_uncertain[i] = !mistakes.specular_without_diffuse_gate && n_dot[i] != Real(0) &&
-                       std::abs(n_dot[i]) <= Real(1e-5) * n_length;
+    f_i_uncertain[i] =
+        !mistakes.specular_without_diffuse_gate && std::abs(n_dot[i]) <= Real(1e-5) * n_length;
   }
   Lanes<Real> sr{}, sg{}, sb{};  // the specular term, zero where it is not evaluated
   // As add_light: with a zero specular colour only a normal longer than 1 can take the power
@@ -198,17 +198,18 @@ void add_light_lanes(FaceLanes<Real>& sum, const MaterialTerms<Real>& m, const L
     // power(): s^e with 0^0 taken as 1 and flagged; the library's pow for the rest.
     for (int i = 0; i < count; ++i) {
       const bool uncertain = f_i_uncertain[i] && colour;
-      if (!lv.active[i] || !(f_i[i] || uncertain)) continue;
+      const bool long_lane = nx[i] * nx[i] + ny[i] * ny[i] + nz[i] * nz[i] > Real(1);
+      if (!lv.active[i] || !(long_lane || ((f_i[i] || f_i_uncertain[i]) && colour))) continue;
       const bool zero_to_zero = base[i] == Real(0) && m.s_rm == Real(0);
       const Real p = zero_to_zero ? Real(1) : std::pow(base[i], m.s_rm);
       if (uncertain && visible_jump(lv.att_spot[i] * p, s_cm_s_cli)) undefined[i] = 1;
+      undefined[i] |= beyond_guaranteed_range(p) ? 1 : 0;
       if (!f_i[i]) continue;
       const Real q = colour ? p : Real(0);  // a zero colour adds nothing, even past the range
       sr[i] = q * s_cm_s_cli.r;
       sg[i] = q * s_cm_s_cli.g;
       sb[i] = q * s_cm_s_cli.b;
-      undefined[i] |=
-          (colour && (degenerate[i] || zero_to_zero)) || beyond_guaranteed_range(p) ? 1 : 0;
+      undefined[i] |= colour && (degenerate[i] || zero_to_zero) ? 1 : 0;
     }
   }
   // The lanes the light does not reach keep their sums.

@@ -22,9 +22,9 @@
 //   without GL_NORMALIZE): even times a zero specular colour, whose product is 0 in exact
 //   arithmetic, a float GL overflows to infinity and gets NaN (beyond_guaranteed_range); also
 //   for a light with att_i spot_i = 0, which a GL multiplies after the power.
-// - f_i where n . VP_pli is within 1e-5 |n| of 0 but not 0, and spot_i where P_pli V . s_dli is
-//   within 1e-5 of cos(c_rli) but not equal to it (spec 2.1.1 asks results accurate to about 1
-//   part in 10^5, so a GL may take either side of the jump; spot_edge_uncertain).
+// - f_i where n . VP_pli is within 1e-5 |n| of 0, and spot_i where P_pli V . s_dli is within 1e-5
+//   of cos(c_rli) but not equal to it (spec 2.1.1 asks results accurate to about 1 part in 10^5,
+//   so a GL may take either side of the jump; spot_edge_uncertain).
 #pragma once
 
 #include <algorithm>

@@ -158,17 +158,20 @@ void add_light(FaceSum<Real>& sum, const MaterialTerms<Real>& m, const LightSour
   // part in 10^5": within that of 0 a GL may take either side, so where the jump is visible
   // (more than half an 8-bit step) the colour is undefined.
   const Real n_dot_unclamped = glm::dot(n, lv.VP_pli);
+  // Exactly 0 too: the normal comes through the normal matrix, an inverse that a GL computes in
+  // its own precision (a rotation's is exact in double, not in float).
   const bool f_i_uncertain = !mistakes.specular_without_diffuse_gate &&
-                             n_dot_unclamped != Real(0) &&
                              std::abs(n_dot_unclamped) <= Real(1e-5) * glm::length(n);
   if (mesa_zero_shininess) {
     // Mesa multiplies even a zero light product, so an infinite power gives NaN.
-    specular = mesa_zero_shininess_specular(glm::dot(n, lv.VP_pli)) * s_cm_s_cli;
+    const Real p = mesa_zero_shininess_specular(n_dot_unclamped);
+    specular = p * s_cm_s_cli;
+    if (f_i_uncertain && visible_jump(lv.att_spot * p, s_cm_s_cli)) undefined = true;
   } else if (const bool colour = s_cm_s_cli != RVec3<Real>(Real(0));
-             (f_i && (colour || glm::dot(n, n) > Real(1))) || (f_i_uncertain && colour)) {
-    // With a zero specular colour the power still matters where it can leave the guaranteed
-    // range (beyond_guaranteed_range), which takes a normal longer than 1: (n (.) h_i) <= |n|,
-    // and |R| <= 1 for |n| <= 1.
+             glm::dot(n, n) > Real(1) || ((f_i || f_i_uncertain) && colour)) {
+    // With a zero specular colour, or f_i = 0, the power still matters where it can leave the
+    // guaranteed range (beyond_guaranteed_range: a GL computes it before multiplying), which
+    // takes a normal longer than 1: (n (.) h_i) <= |n|, and |R| <= 1 for |n| <= 1.
     bool degenerate = false;
     Real base;
     if constexpr (kReflection) {
@@ -181,9 +184,9 @@ void add_light(FaceSum<Real>& sum, const MaterialTerms<Real>& m, const LightSour
     const Real p = power(base, m.s_rm, zero_to_zero);
     if (f_i) {
       if (colour) specular = p * s_cm_s_cli;
-      undefined =
-          undefined || (colour && (degenerate || zero_to_zero)) || beyond_guaranteed_range(p);
+      undefined = undefined || (colour && (degenerate || zero_to_zero));
     }
+    undefined = undefined || beyond_guaranteed_range(p);
     if (f_i_uncertain && visible_jump(lv.att_spot * p, s_cm_s_cli)) undefined = true;
   }
   if constexpr (kSeparateSpecular) {
