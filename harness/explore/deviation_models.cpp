@@ -1,5 +1,8 @@
 #include "harness/explore/deviation_models.h"
 
+#include <algorithm>
+#include <bit>
+
 #include "harness/backends/catalog.h"
 
 namespace glc {
@@ -46,9 +49,28 @@ std::vector<const DeviationModel*> explaining_models(Oracle& oracle, const Loade
   std::vector<const DeviationModel*> set;
   for (const DeviationModel& m : deviation_models()) set.push_back(&m);
   bool agreed = agrees(set);
+  // Through glBegin/glEnd, which draws show zero-shininess-lit depends on Mesa's vertex
+  // buffering: the other subsets of up to 5 draws, most draws first; of more, the first k.
   const std::size_t n = loaded.scene.draws.size();
-  for (std::size_t k = n - 1; !agreed && immediate && k >= 1 && k < 64; --k) {
-    mask = (1ull << k) - 1;  // the first k draws
+  std::vector<unsigned long long> masks;
+  const auto zero_shininess_matters = [&] {  // the model changes the picture at all
+    ModelledDeviations on = deviations_for(set), off = on;
+    off.zero_shininess_lit = false;
+    const std::optional<Image> a = oracle.render_expected_with(loaded, d.pair, on);
+    const std::optional<Image> b = oracle.render_expected_with(loaded, d.pair, off);
+    return a && b && a->rgba8 != b->rgba8;
+  };
+  if (agreed || n < 2 || !immediate || !zero_shininess_matters()) {
+  } else if (n <= 5) {
+    for (unsigned long long m = 1; m + 1 < (1ull << n); ++m) masks.push_back(m);
+    std::stable_sort(masks.begin(), masks.end(), [](unsigned long long a, unsigned long long b) {
+      return std::popcount(a) > std::popcount(b);
+    });
+  } else {
+    for (std::size_t k = n - 1; k >= 1 && k < 64; --k) masks.push_back((1ull << k) - 1);
+  }
+  for (std::size_t i = 0; !agreed && i < masks.size(); ++i) {
+    mask = masks[i];
     agreed = agrees(set);
   }
   if (!agreed) return {};
