@@ -63,10 +63,26 @@ TEST_CASE("submit paths: a bad path or a backend that takes none is bad input, e
                     quoted(dir / "cases") + " --out " + quoted(dir / "out2"));
   INFO(loaded.output);
   CHECK(loaded.exit_code == 2);
-  // The case loader's FILE:LINE:COL, at the value, with the names a case may write.
-  CHECK_THAT(loaded.output, Catch::Contains("bad.yaml:17:16: unknown backend 'osmesa@immediate' "
-                                            "(expected one of: reference,"));
+  // The case loader's FILE:LINE:COL, at the value: which half of the name is wrong, with the
+  // names a case may write.
+  CHECK_THAT(loaded.output,
+             Catch::Contains("bad.yaml:17:16: 'osmesa@immediate': immediate mode is the plain "
+                             "name 'osmesa' (expected one of: reference,"));
   CHECK_THAT(loaded.output, Catch::Contains("osmesa@display_list"));
+
+  // A backend that takes no path, in a case file: said so, with those that do.
+  write_text(dir / "cases/demo/bad.yaml",
+             sphere_case("expect:\n  compare:\n    - {actual: glsl-gouraud@vbo}\n"));
+  const CommandResult no_path =
+      run_glconform("run " + quoted(dir / "cases/demo/bad.yaml") + " --cases-root " +
+                    quoted(dir / "cases") + " --out " + quoted(dir / "out3"));
+  INFO(no_path.output);
+  CHECK(no_path.exit_code == 2);
+  CHECK_THAT(no_path.output,
+             Catch::Contains("bad.yaml:17:16: backend 'glsl-gouraud' takes no submit path "
+                             "('glsl-gouraud@vbo'); the backends that do: 'osmesa', "
+                             "'osmesa-softpipe', 'egl'"));
+  CHECK_FALSE(fs::exists(dir / "out3/results.json"));
   CHECK_FALSE(fs::exists(dir / "out2/results.json"));
 }
 

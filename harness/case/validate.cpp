@@ -71,6 +71,23 @@ void check_backend(const YAML::Node& node, const Context& c) {
   if (c.backends.knows(name)) return;
   if (name.starts_with(kUserShaderPrefix))
     fail_at(c, node, c.label + " '" + name + "' must be glsl:VERTEX_FILE,FRAGMENT_FILE");
+  if (name.find(kSubmitSeparator) != std::string::npos) {
+    // BACKEND@PATH: say which half is wrong.
+    if (std::string problem = submit_name_problem(name); !problem.empty())
+      fail_at(c, node, problem + suggestion(name, c.backends.names));
+    const std::string base = name.substr(0, name.find(kSubmitSeparator));
+    std::string takers;
+    for (const std::string& n : c.backends.names)
+      if (const std::size_t at = n.find(kSubmitSeparator); at != std::string::npos) {
+        const std::string b = n.substr(0, at);
+        if (takers.find("'" + b + "'") == std::string::npos)
+          takers += (takers.empty() ? "'" : ", '") + b + "'";
+      }
+    if (c.backends.knows(base))
+      fail_at(c, node,
+              "backend '" + base + "' takes no submit path ('" + name +
+                  "'); the backends that do: " + takers);
+  }
   fail_at(c, node, "unknown backend '" + name + "'" + suggestion(name, c.backends.names));
 }
 
