@@ -252,25 +252,36 @@ class Exploration {
               long tests, const std::string& group) {
     std::lock_guard<std::mutex> lock(mutex_);
     result_.stats.minimize_comparisons += tests;
+    const std::size_t at = finding_for(sig, known, minimized, doc, std::move(final_d), index, seed);
+    Finding& f = result_.findings[at];
+    if (f.hits == 1) f.minimize_tests = static_cast<int>(tests);
+    ++f.minimized_hits;
+    groups_[group].finding = at;
+  }
+
+  // The finding of `sig`, made from the rest when it is new, with this scene counted; called
+  // with mutex_ held.
+  std::size_t finding_for(const Signature& sig, const std::string& known, const CaseNode& small,
+                          const CaseNode& doc, Disagreement d, std::uint64_t index,
+                          std::uint64_t seed) {
     std::size_t at = 0;
     while (at < result_.findings.size() && result_.findings[at].signature != sig) ++at;
     if (at == result_.findings.size()) {
       Finding f;
       f.signature = sig;
       f.known = known;
-      f.minimized = minimized;
+      f.minimized = small;
+      f.minimized.erase("description");
       f.original = doc;
-      f.disagreement = std::move(final_d);
+      f.disagreement = std::move(d);
       f.scene_index = index;
       f.scene_seed = seed;
-      f.minimize_tests = static_cast<int>(tests);
       result_.findings.push_back(std::move(f));
     }
     Finding& f = result_.findings[at];
     ++f.hits;
-    ++f.minimized_hits;
     if (f.scene_indices.size() < 8) f.scene_indices.push_back(index);
-    groups_[group].finding = at;
+    return at;
   }
 
   // An image hit of a backend that reads the built-ins, where the row rendering the same program
@@ -326,23 +337,7 @@ class Exploration {
     std::lock_guard<std::mutex> lock(mutex_);
     ++result_.stats.hits;
     ++result_.stats.explained_hits;
-    std::size_t at = 0;
-    while (at < result_.findings.size() && result_.findings[at].signature != sig) ++at;
-    if (at == result_.findings.size()) {
-      Finding f;
-      f.signature = sig;
-      f.known = known;
-      f.minimized = doc;
-      f.minimized.erase("description");
-      f.original = doc;
-      f.disagreement = d;
-      f.scene_index = index;
-      f.scene_seed = seed;
-      result_.findings.push_back(std::move(f));
-    }
-    Finding& f = result_.findings[at];
-    ++f.hits;
-    if (f.scene_indices.size() < 8) f.scene_indices.push_back(index);
+    finding_for(sig, known, doc, doc, d, index, seed);
   }
 
   struct Group {
