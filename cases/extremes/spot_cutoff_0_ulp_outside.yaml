@@ -3,7 +3,10 @@
 # 2.235e-8 off the axis: ||VP_pli|| = sqrt(1 + d^2) rounds to 1 + 2^-52, one ulp above 1, and
 # P_pli V . s_dli = 1 / ||VP_pli|| to 1 - 2^-52, the largest value below 1 this quotient can take,
 # so the double reference leaves the vertex dark. In float 1 + d^2 rounds to 1 and the dot is
-# exactly 1, so the float reference lights it: the spot test turns on a single rounding.
+# exactly 1, so the float reference lights it: the spot test turns on a single rounding. Within
+# 1e-5 of the cone's edge spec 2.1.1's accuracy lets a GL take either side, so the reference marks
+# what that vertex colours undefined (reference_impl/lighting.h, spot_edge_uncertain) and the
+# comparisons leave it out.
 # extremes/spot_cutoff_0_on_axis is the vertex exactly on the axis, inside in both.
 description: A cutoff-0 spot misses a vertex 2.2e-8 off its axis in double; float lights it.
 size: [64, 64]

@@ -53,16 +53,15 @@ TEST_CASE("under NORMALIZE float loses a denormal normal that double recovers") 
   CHECK(c.fixed_function.float_only_undefined_max == 214 - 10);
 }
 
-TEST_CASE("a cutoff-0 spot one ulp outside is dark in double and lit in float, by the spot term") {
+TEST_CASE("a cutoff-0 spot one ulp outside is left undefined, since one rounding decides it") {
   const StabilityCase c = measured("extremes/spot_cutoff_0_ulp_outside");
   INFO(stability_report({c}));
-  // Spot 1 against 0 at the centre vertex: n . VP = 1, d_cm d_cli = 0.8, 204 LSB there.
-  CHECK(c.fixed_function.stats.max_difference > 100);
-  REQUIRE_FALSE(c.fixed_function.blame.empty());
-  const TermBlame& b = c.fixed_function.blame.front();
-  CHECK(b.term == "light 0 spot");
-  CHECK(b.float_value == 1.0);
-  CHECK(b.double_value == 0.0);
+  // P_pli V . s is 1 - 2^-52 in double and 1 in float at the centre vertex: within 1e-5 of
+  // cos 0, where spec 2.1.1's accuracy lets a GL take either side (lighting.h
+  // spot_edge_uncertain), so both precisions mark what that vertex colours undefined and
+  // nothing outside the masks differs.
+  CHECK(c.undefined_pixels > 0);
+  CHECK(c.fixed_function.stats.max_difference <= 1);
 }
 
 TEST_CASE("float and double agree where the extremes are exact in both") {
