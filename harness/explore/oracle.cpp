@@ -149,6 +149,7 @@ std::vector<std::string> RenderingOracle::shown_builtin_deviations(const LoadedC
   std::vector<std::string> ids;
   for (const BuiltinMismatch& m : check.known)
     if (std::find(ids.begin(), ids.end(), m.deviation) == ids.end()) ids.push_back(m.deviation);
+  std::sort(ids.begin(), ids.end());  // one set, one signature, whatever the draw order
   return ids;
 }
 
