@@ -82,9 +82,10 @@ struct CatalogRow {
   DefaultComparison default_comparison = DefaultComparison::never;
   int default_order = 0;  // its place among a case's default comparisons (report order)
   std::unique_ptr<Backend> (*make)(const BackendRequest&) = nullptr;
-  // The row that renders the same program with the state in uniforms the harness sets, where
-  // this one reads the GL's built-ins: where that row agrees with the reference and this one
-  // does not, the difference is in the built-in state (harness/builtins/).
+  // The row that lights the same way from the GL's primary state built-ins (gl_LightSource,
+  // gl_FrontMaterial), where this one reads the derived ones (light products, halfVector,
+  // spotCosCutoff; harness/shaders/README.md): where that row agrees with the reference and this
+  // one does not, the difference is in the derived built-in state (harness/builtins/).
   std::string_view same_program_as{};
 };
 

@@ -284,8 +284,8 @@ class Exploration {
     return at;
   }
 
-  // An image hit of a backend that reads the built-ins, where the row rendering the same program
-  // from the harness's uniforms agrees in this scene and the built-in state probe shows recorded
+  // An image hit of a backend that reads the derived built-ins, where the row lighting the same
+  // way from the primary ones agrees in this scene and the built-in state probe shows recorded
   // deviations and nothing else: the difference is those deviations' (catalog.h
   // same_program_as).
   bool builtin_explained(const LoadedCase& loaded, const Disagreement& d,

@@ -105,7 +105,7 @@ class BuiltinsOracle : public Oracle {
   bool twin_disagrees_;
 };
 
-TEST_CASE("a built-ins backend's hit is the probe's deviation when its uniform twin agrees") {
+TEST_CASE("a derived built-ins backend's hit is the probe's deviation when its twin agrees") {
   for (const bool twin_disagrees : {false, true}) {
     const fs::path dir = fresh(twin_disagrees ? "builtins-twin" : "builtins");
     ExploreOptions options;
