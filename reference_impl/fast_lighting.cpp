@@ -123,7 +123,11 @@ void light_at_lanes(const LightSource<Real>& L, const Lanes<Real>& Px, const Lan
             -lv.VP.x[i] * L.s_dli.x + -lv.VP.y[i] * L.s_dli.y + -lv.VP.z[i] * L.s_dli.z;
         bool u = false;
         lv.att_spot[i] *= spot_factor(PV_dot_s, L.cos_c_rli, L.s_rli, u);
-        undefined[i] |= u || spot_edge_uncertain(PV_dot_s, L.cos_c_rli) ? 1 : 0;
+        undefined[i] |=
+            u || spot_edge_uncertain(PV_dot_s, L.cos_c_rli,
+                                     RVec3<Real>(-lv.VP.x[i], -lv.VP.y[i], -lv.VP.z[i]), L.s_dli)
+                ? 1
+                : 0;
       }
   }
   // Outside the cone or attenuated to nothing: the light adds nothing, not even its flags.

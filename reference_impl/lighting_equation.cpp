@@ -91,7 +91,8 @@ LightAtVertex<Real> light_at_vertex(const LightSource<Real>& L, const VertexPoin
   if (L.spot) {
     const Real PV_dot_s = glm::dot(-VP.unit, L.s_dli);
     out.att_spot *= spot_factor_as(d, PV_dot_s, L.cos_c_rli, L.s_rli, out.undefined);
-    out.undefined = out.undefined || spot_edge_uncertain(PV_dot_s, L.cos_c_rli);
+    out.undefined =
+        out.undefined || spot_edge_uncertain(PV_dot_s, L.cos_c_rli, RVec3<Real>(-VP.unit), L.s_dli);
   }
   return out;
 }

@@ -47,7 +47,9 @@ LightSource<Real> light_source(const Light& l, bool spot, bool attenuated,
     const Real PV_dot_s = glm::dot(-VP.unit, L.s_dli);
     L.directional_att_spot =
         spot_factor_as(deviations, PV_dot_s, L.cos_c_rli, L.s_rli, L.directional_undefined);
-    L.directional_undefined = L.directional_undefined || spot_edge_uncertain(PV_dot_s, L.cos_c_rli);
+    L.directional_undefined =
+        L.directional_undefined ||
+        spot_edge_uncertain(PV_dot_s, L.cos_c_rli, RVec3<Real>(-VP.unit), L.s_dli);
   }
   return L;
 }
