@@ -31,6 +31,26 @@ ModelledDeviations deviations_for(const std::vector<const DeviationModel*>& mode
   return all;
 }
 
+namespace {
+
+// The draw masks besides every draw, in the order they are tried: of up to 5 draws every other
+// non-empty subset, most draws first; of more, the first k draws, k from n - 1 down to 1.
+std::vector<unsigned long long> draw_subsets(std::size_t n) {
+  std::vector<unsigned long long> masks;
+  if (n <= 5) {
+    for (unsigned long long m = 1; m + 1 < (1ull << n); ++m) masks.push_back(m);
+    std::stable_sort(masks.begin(), masks.end(), [](unsigned long long a, unsigned long long b) {
+      return std::popcount(a) > std::popcount(b);
+    });
+  } else {
+    for (std::size_t k = std::min<std::size_t>(n - 1, 63); k >= 1; --k)
+      masks.push_back((1ull << k) - 1);
+  }
+  return masks;
+}
+
+}  // namespace
+
 std::vector<const DeviationModel*> explaining_models(Oracle& oracle, const LoadedCase& loaded,
                                                      const Disagreement& d,
                                                      unsigned long long* draws) {
@@ -48,30 +68,20 @@ std::vector<const DeviationModel*> explaining_models(Oracle& oracle, const Loade
   };
   std::vector<const DeviationModel*> set;
   for (const DeviationModel& m : deviation_models()) set.push_back(&m);
-  bool agreed = agrees(set);
+  const ModelledDeviations all = deviations_for(set);
+  const std::optional<Image> every_draw = oracle.render_expected_with(loaded, d.pair, all);
+  bool agreed = every_draw && !compare_images(d.pair, *every_draw, *d.actual_image);
   // Through glBegin/glEnd, which draws show zero-shininess-lit depends on Mesa's vertex
-  // buffering: the other subsets of up to 5 draws, most draws first; of more, the first k.
-  const std::size_t n = loaded.scene.draws.size();
-  std::vector<unsigned long long> masks;
-  const auto zero_shininess_matters = [&] {  // the model changes the picture at all
-    ModelledDeviations on = deviations_for(set), off = on;
+  // buffering: where the model changes the picture at all, the other subsets of draws.
+  if (!agreed && every_draw && immediate && loaded.scene.draws.size() >= 2) {
+    ModelledDeviations off = all;
     off.zero_shininess_lit = false;
-    const std::optional<Image> a = oracle.render_expected_with(loaded, d.pair, on);
-    const std::optional<Image> b = oracle.render_expected_with(loaded, d.pair, off);
-    return a && b && a->rgba8 != b->rgba8;
-  };
-  if (agreed || n < 2 || !immediate || !zero_shininess_matters()) {
-  } else if (n <= 5) {
-    for (unsigned long long m = 1; m + 1 < (1ull << n); ++m) masks.push_back(m);
-    std::stable_sort(masks.begin(), masks.end(), [](unsigned long long a, unsigned long long b) {
-      return std::popcount(a) > std::popcount(b);
-    });
-  } else {
-    for (std::size_t k = n - 1; k >= 1 && k < 64; --k) masks.push_back((1ull << k) - 1);
-  }
-  for (std::size_t i = 0; !agreed && i < masks.size(); ++i) {
-    mask = masks[i];
-    agreed = agrees(set);
+    const std::optional<Image> without = oracle.render_expected_with(loaded, d.pair, off);
+    if (without && without->rgba8 != every_draw->rgba8)
+      for (const unsigned long long m : draw_subsets(loaded.scene.draws.size())) {
+        mask = m;
+        if ((agreed = agrees(set))) break;
+      }
   }
   if (!agreed) return {};
   // Drop every model the agreement does not need, one at a time.
