@@ -68,6 +68,33 @@ class DrawEdges {
     }
   }
 
+  // Spec 3.5.1 decides a fragment whose centre lies exactly on an edge only where two polygons
+  // share the edge: exactly one of them produces it. On the outline of a draw, and along a shared
+  // edge whose two sides carry different colours, either outcome is GL. On a grid that snaps
+  // (CoverageProfile::subpixel_bits > 0) a tie is exact and the profile's fill rule decides it;
+  // without snapping the driver evaluates its edge functions on float window positions, so a
+  // centre within rounding of such an edge may fall either way. Sets undefined[y * width + x] = 1
+  // for the pixel centres within coverage_tie_radius() of those edges. With `shared_edges`, also
+  // along a continuously shaded shared edge (the modelled softpipe crack, modelled_deviations.h).
+  void mark_coverage_ties(const CoverageProfile& p, int width, int height,
+                          std::vector<std::uint8_t>& undefined, bool shared_edges) const {
+    if (p.subpixel_bits != 0) return;
+    const double radius = coverage_tie_radius(width, height);
+    for (const auto& [key, use] : uses_) {
+      if (use.count == 2 && !use.discontinuous && !shared_edges) continue;
+      const auto& [ax, ay, bx, by, front] = key;
+      mark_near_segment_by_rows(grid_to_window(ax, p), grid_to_window(ay, p), grid_to_window(bx, p),
+                                grid_to_window(by, p), width, height, undefined, radius);
+    }
+  }
+
+  // How far from an edge a pixel centre counts as on it without snapping: 128 float ulps of the
+  // framebuffer's larger side (2^-16 of it), above the rounding of a float window position and
+  // of an edge function evaluated at a centre, and far below a pixel (6e-4 px on 40 x 40).
+  static double coverage_tie_radius(int width, int height) {
+    return std::ldexp(static_cast<double>(std::max({width, height, 1})), -16);
+  }
+
  private:
   // An edge on the coverage grid, endpoints in lexicographic order, and the facing of the
   // triangles that share it. Met twice in one draw with the same facing and the same colours
@@ -101,16 +128,16 @@ class DrawEdges {
     for (int y = y0; y <= y1; ++y) mark_in_row(ax, ay, bx, by, y, x0, x1, width, edge);
   }
 
-  // Pixel centres of row y, x0 <= x <= x1, within one pixel of the segment.
+  // Pixel centres of row y, x0 <= x <= x1, within `radius` pixels of the segment.
   static void mark_in_row(double ax, double ay, double bx, double by, int y, int x0, int x1,
-                          int width, std::vector<std::uint8_t>& edge) {
+                          int width, std::vector<std::uint8_t>& edge, double radius = 1) {
     const double dx = bx - ax, dy = by - ay;
     const double length2 = dx * dx + dy * dy;
     for (int x = x0; x <= x1; ++x) {
       const double px = x + 0.5 - ax, py = y + 0.5 - ay;
       const double t = length2 > 0 ? std::clamp((px * dx + py * dy) / length2, 0.0, 1.0) : 0.0;
       const double ex = px - t * dx, ey = py - t * dy;
-      if (ex * ex + ey * ey <= 1.0) edge[static_cast<std::size_t>(y) * width + x] = 1;
+      if (ex * ex + ey * ey <= radius * radius) edge[static_cast<std::size_t>(y) * width + x] = 1;
     }
   }
 
@@ -119,7 +146,8 @@ class DrawEdges {
   // of the segment is within one pixel in x of its nearest point, whose y is within one pixel
   // of the row's. The extra pixel of margin covers the rounding of the test.
   static void mark_near_segment_by_rows(double ax, double ay, double bx, double by, int width,
-                                        int height, std::vector<std::uint8_t>& edge) {
+                                        int height, std::vector<std::uint8_t>& edge,
+                                        double radius = 1) {
     const int x0 = std::max(0, int(std::floor(std::min(ax, bx))) - 1);
     const int x1 = std::min(width - 1, int(std::floor(std::max(ax, bx))) + 1);
     const int y0 = std::max(0, int(std::floor(std::min(ay, by))) - 1);
@@ -128,7 +156,7 @@ class DrawEdges {
     for (int y = y0; y <= y1; ++y) {
       double t_low = 0, t_high = 1;
       if (dy != 0) {
-        const double t1 = (y + 0.5 - 1 - ay) / dy, t2 = (y + 0.5 + 1 - ay) / dy;
+        const double t1 = (y + 0.5 - radius - ay) / dy, t2 = (y + 0.5 + radius - ay) / dy;
         t_low = std::clamp(std::min(t1, t2), 0.0, 1.0);
         t_high = std::clamp(std::max(t1, t2), 0.0, 1.0);
       }
@@ -136,11 +164,11 @@ class DrawEdges {
       const double from = std::floor(std::min(xa, xb) - 2.5),
                    to = std::ceil(std::max(xa, xb) + 1.5);
       if (!(from <= to)) {  // not finite: every pixel of the box, as mark_near_segment does
-        mark_in_row(ax, ay, bx, by, y, x0, x1, width, edge);
+        mark_in_row(ax, ay, bx, by, y, x0, x1, width, edge, radius);
         continue;
       }
       const int first = int(std::max(from, double(x0))), last = int(std::min(to, double(x1)));
-      mark_in_row(ax, ay, bx, by, y, first, last, width, edge);
+      mark_in_row(ax, ay, bx, by, y, first, last, width, edge, radius);
     }
   }
 

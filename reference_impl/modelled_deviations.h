@@ -34,7 +34,17 @@ struct ModelledDeviations {
   // arrays, buffer objects and display lists show it on every draw.
   unsigned long long zero_shininess_lit_draws = ~0ull;
 
-  bool any() const { return vp_from_undivided_vertex || strict_spot_cone || zero_shininess_lit; }
+  // Without a sub-pixel grid (CoverageProfile::subpixel_bits == 0), a pixel centre on an edge two
+  // triangles share, with the same colours on both sides, produced by neither triangle, where
+  // spec 3.5.1 requires exactly one: the reference leaves those centres undefined (within
+  // DrawEdges::coverage_tie_radius() of the edge). Recorded in
+  // cases/rasterization/shared_edge_center.yaml (softpipe).
+  bool unsnapped_shared_edge_crack = false;
+
+  bool any() const {
+    return vp_from_undivided_vertex || strict_spot_cone || zero_shininess_lit ||
+           unsnapped_shared_edge_crack;
+  }
   bool operator==(const ModelledDeviations&) const = default;
 };
 

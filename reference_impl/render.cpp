@@ -93,6 +93,8 @@ class DrawRenderer {
     for (const AssembledTriangle& t : assemble(draw_.primitive, int(eye_.size()), diagonal))
       draw(t);
     edges_.mark(options_.coverage, fb_.width, fb_.height, fb_.edge, fast_.has_value());
+    edges_.mark_coverage_ties(options_.coverage, fb_.width, fb_.height, fb_.undefined,
+                              options_.deviations.unsnapped_shared_edge_crack);
   }
 
  private:

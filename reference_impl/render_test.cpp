@@ -536,5 +536,48 @@ TEST_CASE("pixels lit from an undefined vertex are marked undefined", "[render]"
   }
 }
 
+TEST_CASE("without snapping, a pixel centre on a draw's outline is undefined", "[render]") {
+  // Window (13.4, 33.4) to (11.6, 7.6) on 40 x 40 passes through the centre (12.5, 20.5) of
+  // pixel (12, 20) in decimal arithmetic and within rounding of it in binary: spec 3.5.1 lets
+  // an outline tie fall either way, and an unsnapped float rasterizer (softpipe) decides it by
+  // rounding. On llvmpipe's 1/256 grid the tie is exact and the fill rule decides it.
+  Scene s = empty_scene(40, 40);
+  s.draws.push_back(
+      draw_of(Primitive::triangles, {vtx(-0.33, 0.67, 0), vtx(-0.42, -0.62, 0), vtx(1, 0, 0)}));
+  for (RenderPath path : {RenderPath::fast, RenderPath::straightforward}) {
+    INFO("path " << int(path));
+    RenderOptions o;
+    o.path = path;
+    o.coverage = CoverageProfile::softpipe();
+    const Image soft = render(s, o);
+    CHECK(soft.undefined_mask[soft.index(12, 20)] == 1);
+    CHECK(soft.undefined_mask[soft.index(13, 20)] == 0);  // 0.5 px inside
+    CHECK(soft.undefined_mask[soft.index(11, 20)] == 0);  // 0.5 px outside
+    o.coverage = CoverageProfile::llvmpipe();
+    const Image snapped = render(s, o);
+    CHECK(snapped.undefined_mask[snapped.index(12, 20)] == 0);
+  }
+}
+
+TEST_CASE("a centre on a shared, continuously shaded edge stays defined without snapping",
+          "[render]") {
+  // cases/rasterization/shared_edge_center.yaml: the fan's triangles share the edge from window
+  // (17.28, 55.68) to (46.72, 8.32) on 64 x 64, through the centre of pixel (20, 50). Exactly one
+  // triangle produces it (spec 3.5.1) and both are white, so the pixel is defined; only the
+  // modelled softpipe crack leaves it open.
+  Scene s = empty_scene(64, 64);
+  s.draws.push_back(draw_of(Primitive::triangle_fan, {vtx(-0.46, 0.74, 0), vtx(-1, 0, 0),
+                                                      vtx(0.46, -0.74, 0), vtx(1, 0.46, 0)}));
+  RenderOptions o;
+  o.coverage = CoverageProfile::softpipe();
+  const Image plain = render(s, o);
+  CHECK(plain.undefined_mask[plain.index(20, 50)] == 0);
+  CHECK(px(plain, 20, 50)[0] == 255);
+  o.deviations.unsnapped_shared_edge_crack = true;
+  const Image crack = render(s, o);
+  CHECK(crack.undefined_mask[crack.index(20, 50)] == 1);
+  CHECK(crack.undefined_mask[crack.index(21, 50)] == 0);
+}
+
 }  // namespace
 }  // namespace glc

@@ -17,6 +17,9 @@ const std::vector<DeviationModel>& deviation_models() {
        {"extremes/shininess_0_spot", "extremes/shininess_0_attenuated",
         "extremes/shininess_0_outside_cone", "extremes/shininess_0_spot_two_draws"},
        {.zero_shininess_lit = true}},
+      {"unsnapped-shared-edge-crack",
+       {"rasterization/shared_edge_center"},
+       {.unsnapped_shared_edge_crack = true}},
   };
   return models;
 }
@@ -27,6 +30,7 @@ ModelledDeviations deviations_for(const std::vector<const DeviationModel*>& mode
     all.vp_from_undivided_vertex |= m->deviations.vp_from_undivided_vertex;
     all.strict_spot_cone |= m->deviations.strict_spot_cone;
     all.zero_shininess_lit |= m->deviations.zero_shininess_lit;
+    all.unsnapped_shared_edge_crack |= m->deviations.unsnapped_shared_edge_crack;
   }
   return all;
 }

@@ -28,11 +28,19 @@ CheckPair pair_for(const std::string& actual) {
   return p;
 }
 
+// The drivers a model's record shows it on: the crack is softpipe's (llvmpipe snaps, and draws
+// the pixel), the lighting deviations are every fixed-function driver's.
+std::vector<std::string> backends_showing(const DeviationModel& model) {
+  if (model.deviations.unsnapped_shared_edge_crack)
+    return {"osmesa-softpipe", "osmesa-softpipe@arrays", "osmesa-softpipe@vbo"};
+  return {"osmesa", "osmesa-softpipe", "egl@arrays"};
+}
+
 TEST_CASE("every modelled deviation reproduces the driver on its recorded case") {
   RenderingOracle oracle;
   for (const DeviationModel& model : deviation_models()) {
     for (const std::string_view record : model.records)
-      for (const std::string backend : {"osmesa", "osmesa-softpipe", "egl@arrays"}) {
+      for (const std::string& backend : backends_showing(model)) {
         const LoadedCase loaded = record_case(record);
         INFO(model.name << " on " << backend << ", " << record);
         const CheckPair pair = pair_for(backend);
