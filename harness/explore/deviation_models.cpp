@@ -53,6 +53,30 @@ std::vector<unsigned long long> draw_subsets(std::size_t n) {
   return masks;
 }
 
+// Every non-empty set of models, in table order within a set: all of them first, then the
+// larger sets before the smaller.
+std::vector<std::vector<const DeviationModel*>> model_sets() {
+  const std::vector<DeviationModel>& models = deviation_models();
+  std::vector<unsigned> masks;
+  for (unsigned m = (1u << models.size()) - 1; m >= 1; --m) masks.push_back(m);
+  std::stable_sort(masks.begin(), masks.end(),
+                   [](unsigned a, unsigned b) { return std::popcount(a) > std::popcount(b); });
+  std::vector<std::vector<const DeviationModel*>> sets;
+  for (const unsigned m : masks) {
+    std::vector<const DeviationModel*> set;
+    for (std::size_t i = 0; i < models.size(); ++i)
+      if ((m >> i) & 1) set.push_back(&models[i]);
+    sets.push_back(std::move(set));
+  }
+  return sets;
+}
+
+const DeviationModel* zero_shininess_model() {
+  for (const DeviationModel& m : deviation_models())
+    if (m.deviations.zero_shininess_lit) return &m;
+  return nullptr;
+}
+
 }  // namespace
 
 std::vector<const DeviationModel*> explaining_models(Oracle& oracle, const LoadedCase& loaded,
@@ -70,21 +94,37 @@ std::vector<const DeviationModel*> explaining_models(Oracle& oracle, const Loade
     const std::optional<Image> expected = oracle.render_expected_with(loaded, d.pair, flags);
     return expected && !compare_images(d.pair, *expected, *d.actual_image);
   };
-  std::vector<const DeviationModel*> set;
-  for (const DeviationModel& m : deviation_models()) set.push_back(&m);
-  const ModelledDeviations all = deviations_for(set);
+  const std::vector<std::vector<const DeviationModel*>> sets = model_sets();
+  const std::vector<const DeviationModel*>& all_models = sets.front();
+  const ModelledDeviations all = deviations_for(all_models);
   const std::optional<Image> every_draw = oracle.render_expected_with(loaded, d.pair, all);
+  std::vector<const DeviationModel*> set;
   bool agreed = every_draw && !compare_images(d.pair, *every_draw, *d.actual_image);
+  if (agreed) set = all_models;
+  // Models can exclude each other where the reference's tie and Mesa's float fall on opposite
+  // sides (strict-spot-cone darkens a vertex that Mesa's rounding put inside the cone, where
+  // zero-shininess-lit alone accounts for the picture): every smaller set, on every draw.
+  for (std::size_t i = 1; !agreed && every_draw && i < sets.size(); ++i)
+    if ((agreed = agrees(sets[i]))) set = sets[i];
   // Through glBegin/glEnd, which draws show zero-shininess-lit depends on Mesa's vertex
-  // buffering: where the model changes the picture at all, the other subsets of draws.
+  // buffering: where the model changes the picture at all, the other subsets of draws, with
+  // every model and with zero-shininess-lit alone.
   if (!agreed && every_draw && immediate && loaded.scene.draws.size() >= 2) {
     ModelledDeviations off = all;
     off.zero_shininess_lit = false;
     const std::optional<Image> without = oracle.render_expected_with(loaded, d.pair, off);
+    const std::vector<const DeviationModel*> alone = {zero_shininess_model()};
     if (without && without->rgba8 != every_draw->rgba8)
       for (const unsigned long long m : draw_subsets(loaded.scene.draws.size())) {
         mask = m;
-        if ((agreed = agrees(set))) break;
+        if ((agreed = agrees(all_models))) {
+          set = all_models;
+          break;
+        }
+        if ((agreed = agrees(alone))) {
+          set = alone;
+          break;
+        }
       }
   }
   if (!agreed) return {};

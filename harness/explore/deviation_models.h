@@ -24,11 +24,12 @@ struct DeviationModel {
 const std::vector<DeviationModel>& deviation_models();
 
 // The fewest models (in table order) whose reference agrees with d's actual image, or none when
-// even all of them together do not, or d is not an image disagreement of a fixed-function Mesa
-// backend. Each try is one in-process reference render. Through glBegin/glEnd,
-// zero-shininess-lit is tried on every draw, then on each other subset of a scene's draws (up to
-// 5 draws; of more, the first k), most draws first (modelled_deviations.h: which draws show it
-// there depends on Mesa's vertex buffering); `draws`, when given, gets the mask that agreed.
+// no set of them does, or d is not an image disagreement of a fixed-function Mesa backend. Each
+// try is one in-process reference render: every model together, then each smaller set (larger
+// first), on every draw. Through glBegin/glEnd, zero-shininess-lit (with every model, and alone)
+// is then tried on each other subset of a scene's draws (up to 5 draws; of more, the first k),
+// most draws first (modelled_deviations.h: which draws show it there depends on Mesa's vertex
+// buffering); `draws`, when given, gets the mask that agreed.
 std::vector<const DeviationModel*> explaining_models(Oracle& oracle, const LoadedCase& loaded,
                                                      const Disagreement& d,
                                                      unsigned long long* draws);

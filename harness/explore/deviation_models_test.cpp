@@ -85,5 +85,43 @@ TEST_CASE("a disagreement no model accounts for is not explained") {
   CHECK(explaining_models(oracle, loaded, d).empty());
 }
 
+TEST_CASE("a model that excludes another is tried alone") {
+  // The on-axis vertex of extremes/spot_cutoff_0_on_axis (shininess 0, cutoff 0), with a specular
+  // material and normals tilted 45 degrees so that n . VP = 0.71 there: a driver whose float dot
+  // product came out just above cos(0) = 1 lights it with the zero-shininess LIT (specular
+  // 0.5 * 0.71^0.71 in place of 0.5), while strict-spot-cone darkens it. Planted: the reference
+  // with zero-shininess-lit alone.
+  RenderingOracle oracle;
+  LoadedCase loaded = record_case("extremes/spot_cutoff_0_on_axis");
+  for (Draw& draw : loaded.scene.draws) {
+    draw.state.front_material.diffuse = {0, 0, 0, 1};
+    draw.state.front_material.specular = {0.5, 0.5, 0.5, 1};
+    for (Vertex& v : draw.vertices) v.normal = {1, 0, 1};
+    draw.state.enable.normalize = true;
+  }
+  const CheckPair pair = pair_for("osmesa");
+  ModelledDeviations zero;
+  zero.zero_shininess_lit = true;
+  const std::optional<Image> planted = oracle.render_expected_with(loaded, pair, zero);
+  REQUIRE(planted.has_value());
+  Disagreement d;
+  d.pair = pair;
+  d.kind = "image";
+  d.actual_image = *planted;
+  // The model changes the picture, and every model together does not reproduce it:
+  // strict-spot-cone changes it too.
+  const std::optional<Image> plain = oracle.render_expected_with(loaded, pair, {});
+  REQUIRE(plain.has_value());
+  REQUIRE(compare_images(pair, *plain, *planted).has_value());
+  std::vector<const DeviationModel*> all;
+  for (const DeviationModel& m : deviation_models()) all.push_back(&m);
+  const std::optional<Image> every = oracle.render_expected_with(loaded, pair, deviations_for(all));
+  REQUIRE(every.has_value());
+  REQUIRE(compare_images(pair, *every, *planted).has_value());
+  const std::vector<const DeviationModel*> explained = explaining_models(oracle, loaded, d);
+  REQUIRE(explained.size() == 1);
+  CHECK(explained.front()->name == "zero-shininess-lit");
+}
+
 }  // namespace
 }  // namespace glc
