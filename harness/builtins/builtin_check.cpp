@@ -110,8 +110,12 @@ BuiltinCheck check_builtin_state(const Scene& scene, const BuiltinReadback& read
       const BuiltinDeviation* deviation = predicted_deviation(member, scene, d);
       if (ok) {
         ++check.matched;
-        if (deviation) stale.insert(std::string(deviation->id));
+        if (deviation && !deviation->sometimes) stale.insert(std::string(deviation->id));
         continue;
+      }
+      if (deviation && deviation->deviant) {
+        const std::optional<ExpectedMember> shown = deviation->deviant(member, scene, d);
+        if (shown && !within(*shown, as_compared(*shown, texel), compared)) deviation = nullptr;
       }
       BuiltinMismatch m;
       m.draw = static_cast<int>(d);

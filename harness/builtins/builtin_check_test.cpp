@@ -134,6 +134,49 @@ TEST_CASE("a GL giving the spec's floats at a draw no deviation concerns passes"
   CHECK(check.passed());
 }
 
+// Two draws of one colour under colour material, mode diffuse, glMaterial diffuse (0.8, 0.8,
+// 0.8): the state of mesa-color-material-not-reapplied at draw 1.
+Scene unchanged_color_scene() {
+  Scene scene = scene_no_deviation_concerns(2);
+  for (Draw& d : scene.draws) {
+    d.state.enable.color_material = true;
+    d.state.color_material.mode = ColorMaterialMode::diffuse;
+    d.vertices.resize(1);
+    d.vertices[0].color = {1, 0.6, 0.2, 1};
+  }
+  return scene;
+}
+
+TEST_CASE("a record that holds only sometimes is not stale where the GL reads the spec's value",
+          "[builtins][check]") {
+  const Scene scene = unchanged_color_scene();
+  const BuiltinCheck check = check_builtin_state(scene, spec_readback(scene));
+  INFO(mismatch_list(check));
+  CHECK(check.mismatches.empty());
+  CHECK(check.stale.empty());
+  CHECK(check.passed());
+}
+
+TEST_CASE("a sometimes record explains only the value it says the GL reads", "[builtins][check]") {
+  const Scene scene = unchanged_color_scene();
+  const std::size_t diffuse = index_of("gl_FrontMaterial.diffuse");
+  for (const float planted : {0.8f, 0.3f}) {
+    BuiltinReadback readback = spec_readback(scene);
+    readback.draws[1][diffuse] = {planted, planted, planted, 1};
+    const BuiltinCheck check = check_builtin_state(scene, readback);
+    INFO("planted " << planted << "\n" << mismatch_list(check));
+    if (planted == 0.8f) {  // the glMaterial value: the recorded deviation
+      CHECK(check.mismatches.empty());
+      REQUIRE(check.known.size() == 1u);
+      CHECK(check.known[0].deviation == "mesa-color-material-not-reapplied");
+    } else {  // neither the spec's nor the glMaterial value
+      REQUIRE(check.mismatches.size() == 1u);
+      CHECK(check.mismatches[0].member == "gl_FrontMaterial.diffuse");
+      CHECK(check.known.empty());
+    }
+  }
+}
+
 TEST_CASE("a product off by a lot is the one unexplained mismatch, naming member and draw",
           "[builtins][check]") {
   const Scene scene = two_draw_scene();

@@ -55,26 +55,40 @@ bool depends_on_material(BuiltinQuantity q) {
   }
 }
 
-// Measured: Mesa applies the current colour to the material when glColor changes the colour,
-// and not when glEnable(GL_COLOR_MATERIAL) follows glMaterialfv with the colour unchanged: the
-// material built-ins then keep the glMaterialfv values. The replay sends the materials with
-// colour material off before every draw (gl_state_replay.h), so a draw whose colour is the
-// one already current (the previous draw's, or the initial (1, 1, 1, 1)) reads the glMaterial
-// values wherever they differ from the colour.
+// The member as it reads with colour material off: the glMaterialfv values.
+ExpectedMember untracked_member(const BuiltinMember& member, const Draw& d) {
+  Draw untracked;
+  untracked.state = d.state;
+  untracked.modelview = d.modelview;
+  untracked.projection = d.projection;
+  untracked.state.enable.color_material = false;
+  return expected_member(member, untracked);
+}
+
+// Mesa's glMaterialfv outside glBegin/glEnd is a vertex attribute, copied into the material
+// (ctx->Light.Material, which the built-ins read) whenever the buffered vertices are flushed;
+// the current colour is applied to the tracked members by glEnable(GL_COLOR_MATERIAL) and
+// again only when a flush finds the colour changed (src/mesa/vbo/vbo_exec_api.c,
+// vbo_exec_copy_to_current; src/mesa/main/enable.c). The replay sends the materials with colour
+// material off before every draw (gl_state_replay.h), so when a flush copies them after the
+// glEnable, a draw whose colour is the one already current (the previous draw's, or the initial
+// (1, 1, 1, 1)) reads the glMaterial values. Whether such a flush falls between the glEnable and
+// the draw depends on what Mesa still holds buffered (the previous draw's glEnd leaves its
+// vertices to be flushed by the next state change that differs), which no Scene records: the
+// condition here is necessary, not sufficient (`sometimes`).
 bool color_material_not_reapplied(const BuiltinMember& member, const Scene& scene,
                                   std::size_t draw) {
   const Draw& d = scene.draws[draw];
   if (!d.state.enable.color_material || !depends_on_material(member.quantity)) return false;
   const glm::vec4 previous = draw == 0 ? glm::vec4(1) : first_color(scene, draw - 1);
   if (first_color(scene, draw) != previous) return false;
-  Draw untracked;
-  untracked.state = d.state;
-  untracked.modelview = d.modelview;
-  untracked.projection = d.projection;
-  untracked.state.enable.color_material = false;
-  const ExpectedMember spec = expected_member(member, d);
-  const ExpectedMember stale = expected_member(member, untracked);
-  return spec.value != stale.value;
+  return expected_member(member, d).value != untracked_member(member, d).value;
+}
+
+std::optional<ExpectedMember> color_material_glmaterial_value(const BuiltinMember& member,
+                                                              const Scene& scene,
+                                                              std::size_t draw) {
+  return untracked_member(member, scene.draws[draw]);
 }
 
 // Mesa's gl_FrontLightProduct[i] and gl_BackLightProduct[i] hold the product of the light's and
@@ -126,17 +140,23 @@ constexpr std::array<BuiltinDeviation, 4> kDeviations = {{
      .applies = cos_cutoff_clamped},
     {.id = "mesa-color-material-not-reapplied",
      .reason = "under GL_COLOR_MATERIAL, gl_FrontMaterial, gl_BackMaterial and the products built "
-               "from them keep the glMaterialfv values when glEnable(GL_COLOR_MATERIAL) follows "
-               "glMaterialfv and the current colour does not change before the draw; the spec's "
-               "tracked parameters follow the current colour continuously",
+               "from them can keep the glMaterialfv values when glEnable(GL_COLOR_MATERIAL) "
+               "follows glMaterialfv and the current colour does not change before the draw "
+               "(they do when a flush of Mesa's vertex buffer copies the glMaterialfv values "
+               "after the glEnable); the spec's tracked parameters follow the current colour "
+               "continuously",
      .evidence =
          "GL 2.1 2.14.3 (the material parameters track the current colour); measured by the "
          "probe on Mesa 22.3.6 llvmpipe: two draws of colour (1, 0.6, 0.2) read the glMaterial "
          "diffuse (0.8, 0.8, 0.8) at the second draw, and read (0.5, 0.6, 0.2) when the second "
-         "draw's colour is (0.5, 0.6, 0.2); where in Mesa (src/mesa/main/enable.c, "
-         "src/mesa/vbo/vbo_exec_api.c) the colour is lost is not established",
+         "draw's colour is (0.5, 0.6, 0.2); Mesa src/mesa/vbo/vbo_exec_api.c: glMaterialfv is "
+         "a vertex attribute that vbo_exec_copy_to_current copies into the material at a flush, "
+         "re-applying the colour only when it changed; glconform explore (seed 2026) found "
+         "draws of this state reading the spec's values, where no flush fell between",
      .case_file = "builtins/color_material_unchanged_color.yaml",
-     .applies = color_material_not_reapplied},
+     .applies = color_material_not_reapplied,
+     .sometimes = true,
+     .deviant = color_material_glmaterial_value},
     {.id = "mesa-light-product-alpha",
      .reason = "the alpha of gl_FrontLightProduct[i] and gl_BackLightProduct[i] (ambient, diffuse, "
                "specular) is the material's alpha, not the product of the material's and the "

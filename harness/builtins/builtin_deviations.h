@@ -5,8 +5,10 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string_view>
 
+#include "harness/builtins/builtin_expected.h"
 #include "harness/builtins/builtin_members.h"
 #include "scene/scene.h"
 
@@ -19,6 +21,14 @@ struct BuiltinDeviation {
   std::string_view case_file{};  // under cases/
   // Whether the deviation shows in `member` at draw `draw` of `scene`.
   bool (*applies)(const BuiltinMember& member, const Scene& scene, std::size_t draw) = nullptr;
+  // True when `applies` is necessary but not sufficient: the GL shows the deviation in some of
+  // those draws and the spec's value in the others, on state the scene does not hold (Mesa's
+  // vertex buffering), so the spec's value there is no sign of a stale record.
+  bool sometimes = false;
+  // Where given, the value the GL reads when it shows the deviation: a mismatch that reads
+  // anything else is not this deviation.
+  std::optional<ExpectedMember> (*deviant)(const BuiltinMember& member, const Scene& scene,
+                                           std::size_t draw) = nullptr;
 };
 
 // The record that predicts a mismatch of `member` at that draw, or nullptr.
