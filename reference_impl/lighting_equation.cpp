@@ -167,7 +167,10 @@ void add_light(FaceSum<Real>& sum, const MaterialTerms<Real>& m, const LightSour
     // Mesa multiplies even a zero light product, so an infinite power gives NaN.
     const Real p = mesa_zero_shininess_specular(n_dot_unclamped);
     specular = p * s_cm_s_cli;
-    if (f_i_uncertain && visible_jump(lv.att_spot * p, s_cm_s_cli)) undefined = true;
+    // Within the band the two sides are 0 (n . VP <= 0) and (n . VP)^(n . VP), which tends to 1
+    // as n . VP falls to 0: the jump is the whole of att_i spot_i s_cm s_cli, whichever side
+    // this vertex took.
+    if (f_i_uncertain && visible_jump(lv.att_spot, s_cm_s_cli)) undefined = true;
   } else if (const bool colour = s_cm_s_cli != RVec3<Real>(Real(0));
              glm::dot(n, n) > Real(1) || ((f_i || f_i_uncertain) && colour)) {
     // With a zero specular colour, or f_i = 0, the power still matters where it can leave the

@@ -67,6 +67,21 @@ TEST_CASE("zero_shininess_lit: an infinite power outside the cone is NaN, flagge
   CHECK(light_with(d, {.zero_shininess_lit = true}, V, {0, 0, 1000}).undefined);
 }
 
+TEST_CASE("zero_shininess_lit: n . VP just below 0 is undefined, as the spec's f_i is") {
+  // n . VP_pli = 0 for n = (0.8, 0, -0.6) and VP = (0.6, 0, 0.8), so within 1e-5 of 0: a GL
+  // may put it on either side, where Mesa's LIT gives 0 at or below 0 and (n . VP)^(n . VP),
+  // which tends to 1, above. Both the spec's and the modelled colour are undefined; at
+  // n . VP = -0.08 (n = (0.8, 0, -0.7)) both are defined.
+  const glm::dvec4 V(0, 0, 0, 1);
+  const glm::dvec3 tangent(0.8, 0, -0.6);
+  for (const bool model : {false, true}) {
+    INFO("zero_shininess_lit " << model);
+    const ModelledDeviations flags{.zero_shininess_lit = model};
+    CHECK(light_with(zero_shininess_spot(), flags, V, tangent).undefined);
+    CHECK_FALSE(light_with(zero_shininess_spot(), flags, V, {0.8, 0, -0.7}).undefined);
+  }
+}
+
 TEST_CASE("vp_from_undivided_vertex: VP_pli from (x, y, z) of a vertex with w = 2") {
   // A positional light at (0, 0, 1), diffuse only; the vertex (1.6, 0, 0, 2) stands for
   // (0.8, 0, 0): n . VP = 1 / sqrt(1.64) = 0.78087 by the spec; undivided, from (1.6, 0, 0),
