@@ -218,6 +218,21 @@ RVec4<Real> clamp_color(const RVec3<Real>& c, Real alpha, bool& undefined) {
           clamp01(alpha, undefined)};
 }
 
+// The back material as the light products read it under the modelled per_vertex_back_material
+// deviation (modelled_deviations.h): red from the back, green and blue from the front, alpha
+// and shininess from the back. Not GL.
+template <typename Real>
+MaterialTerms<Real> per_vertex_back_lights(const MaterialTerms<Real>& back,
+                                           const MaterialTerms<Real>& front) {
+  MaterialTerms<Real> m = back;
+  for (RVec4<Real> MaterialTerms<Real>::*c :
+       {&MaterialTerms<Real>::a_cm, &MaterialTerms<Real>::d_cm, &MaterialTerms<Real>::s_cm}) {
+    (m.*c).g = (front.*c).g;
+    (m.*c).b = (front.*c).b;
+  }
+  return m;
+}
+
 template <typename Real>
 FaceSum<Real> emission_and_scene_ambient(const MaterialTerms<Real>& m, const RVec4<Real>& a_cs) {
   return {rgb(m.e_cm) + rgb(m.a_cm) * rgb(a_cs)};
@@ -241,6 +256,11 @@ LitColors<Real> lit(const LightingSetup<Real>& s, const RVec4<Real>& eye_positio
   }
   FaceSum<Real> front_sum = emission_and_scene_ambient(front, s.a_cs);
   FaceSum<Real> back_sum = emission_and_scene_ambient(back, s.a_cs);
+  MaterialTerms<Real> mixed_scratch;
+  const MaterialTerms<Real>& back_lights =
+      kTwoSide && s.deviations.per_vertex_back_material
+          ? (mixed_scratch = per_vertex_back_lights(back, front))
+          : back;
   for (int i = 0; i < s.light_count; ++i) {
     const LightSource<Real>& L = s.lights[i];
     const LightAtVertex<Real> lv = light_at_vertex(L, V, s.deviations);
@@ -254,8 +274,8 @@ LitColors<Real> lit(const LightingSetup<Real>& s, const RVec4<Real>& eye_positio
                                                     mesa_zero_shininess, undefined);
     // Spec 2.14.1: the back colour uses the back material and the normal -n.
     if constexpr (kTwoSide)
-      add_light<Real, kSeparateSpecular, kReflection>(back_sum, back, L, lv, -n, VP_e, s.mistakes,
-                                                      mesa_zero_shininess, undefined);
+      add_light<Real, kSeparateSpecular, kReflection>(back_sum, back_lights, L, lv, -n, VP_e,
+                                                      s.mistakes, mesa_zero_shininess, undefined);
   }
   // Spec 2.14.1: the alpha of the lit colour is the diffuse material's; c_sec's alpha is 1.
   LitColors<Real> out;

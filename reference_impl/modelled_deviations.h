@@ -25,14 +25,24 @@ struct ModelledDeviations {
   // is multiplied by att_i spot_i even where that is 0 (an infinite power times 0 is NaN).
   // Recorded in cases/extremes/shininess_0_attenuated.yaml and shininess_0_spot.yaml.
   bool zero_shininess_lit = false;
-  // The draws zero_shininess_lit applies to: draw i when bit i is set (draws past 63 follow
-  // bit 63). Measured: through glBegin/glEnd, with glMaterial sent before every draw as the
-  // replay does, a later draw may take the ordinary path, because a glMaterial that reaches Mesa
-  // while the previous draw's vertices are still buffered makes the material a per-vertex input
-  // of the state key (check_active_shininess); two quads drawn one after the other show it on the
-  // first only (extremes/shininess_0_spot_two_draws), a sphere then a triangle on both. Client
-  // arrays, buffer objects and display lists show it on every draw.
-  unsigned long long zero_shininess_lit_draws = ~0ull;
+  // With two-sided lighting, where Mesa takes the material per vertex (uniform_material_draws),
+  // the back face's light products a_cm a_cli, d_cm d_cli and s_cm s_cli take the red of the back
+  // material and the green and blue of the front one; the back's emission and a_cm a_cs, and the
+  // alpha, stay the back's. Measured on Mesa 22.3.6 llvmpipe and softpipe through glBegin/glEnd
+  // with front (0.1, 0.2, 0.3) and back (0.7, 0.6, 0.5) materials, for the ambient, diffuse and
+  // specular products alike. Recorded in cases/two_side/back_material_second_draw.yaml.
+  bool per_vertex_back_material = false;
+  // The draws whose material Mesa holds as uniforms: draw i when bit i is set (draws past 63
+  // follow bit 63); the others take it per vertex. zero_shininess_lit applies to the former,
+  // per_vertex_back_material to the latter. Measured: through glBegin/glEnd, with glMaterial sent
+  // before every draw as the replay does, a later draw may take the material per vertex, because
+  // a glMaterial that reaches Mesa while the previous draw's vertices are still buffered becomes
+  // a vertex attribute (and the material a per-vertex input of the state key,
+  // check_active_shininess); two quads drawn one after the other show it on the second
+  // (extremes/shininess_0_spot_two_draws, two_side/back_material_second_draw), a sphere then a
+  // triangle on neither. Client arrays, buffer objects and display lists hold it as uniforms on
+  // every draw.
+  unsigned long long uniform_material_draws = ~0ull;
 
   // Without a sub-pixel grid (CoverageProfile::subpixel_bits == 0), a pixel centre on an edge two
   // triangles share, with the same colours on both sides, produced by neither triangle, where
@@ -43,7 +53,7 @@ struct ModelledDeviations {
 
   bool any() const {
     return vp_from_undivided_vertex || strict_spot_cone || zero_shininess_lit ||
-           unsnapped_shared_edge_crack;
+           unsnapped_shared_edge_crack || per_vertex_back_material;
   }
   bool operator==(const ModelledDeviations&) const = default;
 };

@@ -82,6 +82,37 @@ TEST_CASE("zero_shininess_lit: n . VP just below 0 is undefined, as the spec's f
   }
 }
 
+TEST_CASE("per_vertex_back_material: the back's light products take the front's green and blue") {
+  // Two-sided, a directional light at +z with ambient 0.2 and diffuse 0.5, a global ambient of 0.1,
+  // and a back face (eye normal -z, so the back normal +z: n . VP = 1). Spec 2.14.1 lights it
+  // with the back material: e + a * a_cs + a * a_cl + d * d_cl. Under the model the two light
+  // products read (back.r, front.g, front.b); the emission, a * a_cs and the alpha stay the
+  // back's, and the front face is the spec's.
+  Draw d = dark_draw();
+  d.state.light_model.two_side = true;
+  d.state.light_model.ambient = {0.1, 0.1, 0.1, 1};
+  Light& l = d.state.lights[0];
+  l.position = {0, 0, 1, 0};
+  l.ambient = {0.2, 0.2, 0.2, 1};
+  l.diffuse = {0.5, 0.5, 0.5, 1};
+  d.state.front_material.ambient = {0.1, 0.2, 0.3, 1};
+  d.state.front_material.diffuse = {0.1, 0.2, 0.3, 1};
+  d.state.back_material.ambient = {0.7, 0.6, 0.5, 1};
+  d.state.back_material.diffuse = {0.7, 0.6, 0.5, 0.25};
+  d.state.back_material.emission = {0.01, 0.02, 0.03, 1};
+  const glm::dvec4 V(0, 0, 0, 1);
+  const glm::dvec3 n(0, 0, -1);
+  const auto expect = [](glm::dvec3 e, glm::dvec3 a, glm::dvec3 products, double alpha) {
+    return glm::dvec4(e + 0.1 * a + 0.7 * products, alpha);
+  };
+  const glm::dvec3 emission(0.01, 0.02, 0.03), back(0.7, 0.6, 0.5), mixed(0.7, 0.2, 0.3);
+  GLC_CHECK_COLOR(light_with(d, {}, V, n).back_primary, expect(emission, back, back, 0.25), 1e-12,
+                  "2.14.1");
+  const LitColors<double> m = light_with(d, {.per_vertex_back_material = true}, V, n);
+  GLC_CHECK_COLOR(m.back_primary, expect(emission, back, mixed, 0.25), 1e-12, "Mesa per vertex");
+  GLC_CHECK_COLOR(m.front_primary, light_with(d, {}, V, n).front_primary, 0.0, "2.14.1");
+}
+
 TEST_CASE("vp_from_undivided_vertex: VP_pli from (x, y, z) of a vertex with w = 2") {
   // A positional light at (0, 0, 1), diffuse only; the vertex (1.6, 0, 0, 2) stands for
   // (0.8, 0, 0): n . VP = 1 / sqrt(1.64) = 0.78087 by the spec; undivided, from (1.6, 0, 0),

@@ -285,12 +285,14 @@ RenderTarget<Real> render_in(const Scene& scene, const RenderOptions& options, b
           ? KeptColor::rgba8
           : KeptColor::real;
   RenderTarget<Real> fb(scene, options.coverage, kept);
-  RenderOptions without = options;  // for the draws zero_shininess_lit_draws leaves out
-  without.deviations.zero_shininess_lit = false;
+  // The modelled deviations of a draw whose material Mesa holds as uniforms, and of one that
+  // takes it per vertex (modelled_deviations.h, uniform_material_draws).
+  RenderOptions uniform = options, per_vertex = options;
+  uniform.deviations.per_vertex_back_material = false;
+  per_vertex.deviations.zero_shininess_lit = false;
   for (std::size_t i = 0; i < scene.draws.size(); ++i) {
-    const bool in =
-        (options.deviations.zero_shininess_lit_draws >> std::min<std::size_t>(i, 63)) & 1;
-    DrawRenderer<Real>(scene.draws[i], scene, in ? options : without, fb).run();
+    const bool in = (options.deviations.uniform_material_draws >> std::min<std::size_t>(i, 63)) & 1;
+    DrawRenderer<Real>(scene.draws[i], scene, in ? uniform : per_vertex, fb).run();
   }
   return fb;
 }

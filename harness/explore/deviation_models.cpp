@@ -20,6 +20,9 @@ const std::vector<DeviationModel>& deviation_models() {
       {"unsnapped-shared-edge-crack",
        {"rasterization/shared_edge_center"},
        {.unsnapped_shared_edge_crack = true}},
+      {"per-vertex-back-material",
+       {"two_side/back_material_second_draw"},
+       {.per_vertex_back_material = true}},
   };
   return models;
 }
@@ -31,6 +34,7 @@ ModelledDeviations deviations_for(const std::vector<const DeviationModel*>& mode
     all.strict_spot_cone |= m->deviations.strict_spot_cone;
     all.zero_shininess_lit |= m->deviations.zero_shininess_lit;
     all.unsnapped_shared_edge_crack |= m->deviations.unsnapped_shared_edge_crack;
+    all.per_vertex_back_material |= m->deviations.per_vertex_back_material;
   }
   return all;
 }
@@ -53,10 +57,10 @@ std::vector<unsigned long long> draw_subsets(std::size_t n) {
   return masks;
 }
 
-// Every non-empty set of models, in table order within a set: all of them first, then the
+// Every non-empty set of `models`, in their order within a set: all of them first, then the
 // larger sets before the smaller.
-std::vector<std::vector<const DeviationModel*>> model_sets() {
-  const std::vector<DeviationModel>& models = deviation_models();
+std::vector<std::vector<const DeviationModel*>> model_sets(
+    const std::vector<const DeviationModel*>& models) {
   std::vector<unsigned> masks;
   for (unsigned m = (1u << models.size()) - 1; m >= 1; --m) masks.push_back(m);
   std::stable_sort(masks.begin(), masks.end(),
@@ -65,16 +69,25 @@ std::vector<std::vector<const DeviationModel*>> model_sets() {
   for (const unsigned m : masks) {
     std::vector<const DeviationModel*> set;
     for (std::size_t i = 0; i < models.size(); ++i)
-      if ((m >> i) & 1) set.push_back(&models[i]);
+      if ((m >> i) & 1) set.push_back(models[i]);
     sets.push_back(std::move(set));
   }
   return sets;
 }
 
-const DeviationModel* zero_shininess_model() {
+const DeviationModel* model_with(bool ModelledDeviations::*flag) {
   for (const DeviationModel& m : deviation_models())
-    if (m.deviations.zero_shininess_lit) return &m;
+    if (m.deviations.*flag) return &m;
   return nullptr;
+}
+
+// Whether a model can change the pair's reference at all: the crack only without snapping,
+// per-vertex-back-material only on draws outside uniform_material_draws (`every_draw_uniform`).
+bool can_change(const DeviationModel& m, const CheckPair& pair, bool every_draw_uniform) {
+  if (m.deviations.unsnapped_shared_edge_crack)
+    return pair.expected.coverage_profile().subpixel_bits == 0;
+  if (m.deviations.per_vertex_back_material) return !every_draw_uniform;
+  return true;
 }
 
 }  // namespace
@@ -90,41 +103,48 @@ std::vector<const DeviationModel*> explaining_models(Oracle& oracle, const Loade
   unsigned long long mask = ~0ull;
   const auto agrees = [&](const std::vector<const DeviationModel*>& models) {
     ModelledDeviations flags = deviations_for(models);
-    flags.zero_shininess_lit_draws = mask;
+    flags.uniform_material_draws = mask;
     const std::optional<Image> expected = oracle.render_expected_with(loaded, d.pair, flags);
     return expected && !compare_images(d.pair, *expected, *d.actual_image);
   };
-  const std::vector<std::vector<const DeviationModel*>> sets = model_sets();
-  const std::vector<const DeviationModel*>& all_models = sets.front();
-  const ModelledDeviations all = deviations_for(all_models);
-  const std::optional<Image> every_draw = oracle.render_expected_with(loaded, d.pair, all);
+  std::vector<const DeviationModel*> uniform_models, all_models;
+  for (const DeviationModel& m : deviation_models()) {
+    if (can_change(m, d.pair, true)) uniform_models.push_back(&m);
+    if (can_change(m, d.pair, false)) all_models.push_back(&m);
+  }
+  const std::vector<std::vector<const DeviationModel*>> sets = model_sets(uniform_models);
+  const std::optional<Image> every_draw =
+      oracle.render_expected_with(loaded, d.pair, deviations_for(uniform_models));
   std::vector<const DeviationModel*> set;
   bool agreed = every_draw && !compare_images(d.pair, *every_draw, *d.actual_image);
-  if (agreed) set = all_models;
+  if (agreed) set = uniform_models;
   // Models can exclude each other where the reference's tie and Mesa's float fall on opposite
   // sides (strict-spot-cone darkens a vertex that Mesa's rounding put inside the cone, where
   // zero-shininess-lit alone accounts for the picture): every smaller set, on every draw.
   for (std::size_t i = 1; !agreed && every_draw && i < sets.size(); ++i)
     if ((agreed = agrees(sets[i]))) set = sets[i];
-  // Through glBegin/glEnd, which draws show zero-shininess-lit depends on Mesa's vertex
-  // buffering: where the model changes the picture at all, the other subsets of draws, with
-  // every model and with zero-shininess-lit alone.
+  // Through glBegin/glEnd, which draws Mesa takes the material of per vertex depends on its
+  // vertex buffering (modelled_deviations.h, uniform_material_draws): where that changes the
+  // picture at all, the other subsets of draws, with every model, with zero-shininess-lit alone
+  // and with per-vertex-back-material alone.
   if (!agreed && every_draw && immediate && loaded.scene.draws.size() >= 2) {
-    ModelledDeviations off = all;
-    off.zero_shininess_lit = false;
-    const std::optional<Image> without = oracle.render_expected_with(loaded, d.pair, off);
-    const std::vector<const DeviationModel*> alone = {zero_shininess_model()};
-    if (without && without->rgba8 != every_draw->rgba8)
+    ModelledDeviations per_vertex = deviations_for(all_models);
+    per_vertex.uniform_material_draws = 0;
+    const std::optional<Image> none_uniform =
+        oracle.render_expected_with(loaded, d.pair, per_vertex);
+    const std::vector<std::vector<const DeviationModel*>> tries = {
+        all_models,
+        {model_with(&ModelledDeviations::zero_shininess_lit)},
+        {model_with(&ModelledDeviations::per_vertex_back_material)}};
+    if (none_uniform && none_uniform->rgba8 != every_draw->rgba8)
       for (const unsigned long long m : draw_subsets(loaded.scene.draws.size())) {
         mask = m;
-        if ((agreed = agrees(all_models))) {
-          set = all_models;
-          break;
-        }
-        if ((agreed = agrees(alone))) {
-          set = alone;
-          break;
-        }
+        for (const std::vector<const DeviationModel*>& t : tries)
+          if ((agreed = agrees(t))) {
+            set = t;
+            break;
+          }
+        if (agreed) break;
       }
   }
   if (!agreed) return {};

@@ -33,6 +33,8 @@ CheckPair pair_for(const std::string& actual) {
 std::vector<std::string> backends_showing(const DeviationModel& model) {
   if (model.deviations.unsnapped_shared_edge_crack)
     return {"osmesa-softpipe", "osmesa-softpipe@arrays", "osmesa-softpipe@vbo"};
+  if (model.deviations.per_vertex_back_material)  // a per-vertex material: glBegin/glEnd only
+    return {"osmesa", "osmesa-softpipe", "egl"};
   return {"osmesa", "osmesa-softpipe", "egl@arrays"};
 }
 
@@ -52,12 +54,14 @@ TEST_CASE("every modelled deviation reproduces the driver on its recorded case")
             explaining_models(oracle, loaded, *d, &draws);
         REQUIRE(explained.size() == 1);
         CHECK(explained.front()->name == model.name);
-        // The two-draw record shows it on the first draw only, through glBegin/glEnd only.
-        const bool first_only = record == "extremes/shininess_0_spot_two_draws" &&
+        // The two-draw records hold the material as uniforms at the first draw only, through
+        // glBegin/glEnd only.
+        const bool first_only = (record == "extremes/shininess_0_spot_two_draws" ||
+                                 record == "two_side/back_material_second_draw") &&
                                 parse_submit_name(backend)->path == SubmitPath::immediate;
         CHECK(draws == (first_only ? 1ull : ~0ull));
         ModelledDeviations flags = deviations_for({&model});
-        flags.zero_shininess_lit_draws = draws;
+        flags.uniform_material_draws = draws;
         const std::optional<Image> modelled = oracle.render_expected_with(loaded, pair, flags);
         REQUIRE(modelled.has_value());
         CHECK_FALSE(compare_images(pair, *modelled, *d->actual_image).has_value());
