@@ -121,15 +121,21 @@ bool visible_jump(Real factor, const RVec3<Real>& s_cm_s_cli) {
 // Whether a spot factor's cone test is within rounding of its edge: P_pli V . s_dli within
 // 1e-5 of cos(c_rli), the accuracy spec 2.1.1 asks, so that a GL may put the vertex on either
 // side and spot_i jumps between 0 and cos(c_rli)^s_rli. Exactly on the edge the spec's >= decides
-// only where a float GL meets the same tie: the dot of PV and s_dli in float must equal
-// cos(c_rli) too (extremes/spot_cutoff_0_on_axis: axis-aligned unit vectors, exact in any binary
-// arithmetic), since a rotation of the light or the vertex leaves a tie in double that float
-// rounds either way (seed 2026: llvmpipe lights such a vertex, softpipe does not).
+// only where every float GL meets the same tie: each component of PV and s_dli a float, and
+// their dot in float equal to cos(c_rli) (extremes/spot_cutoff_0_on_axis: axis-aligned unit
+// vectors, exact in any binary arithmetic). A rotation of the light or the vertex leaves a tie
+// in double that float rounds either way, however the reference rounds it: seed 2026 found
+// llvmpipe lighting such a vertex and softpipe not, and glsl-gouraud darkening one whose
+// components, rounded to float, still met the tie.
 template <typename Real>
 bool spot_edge_uncertain(Real PV_dot_s, Real cos_c_rli, const RVec3<Real>& PV,
                          const RVec3<Real>& s_dli) {
   if (!(std::abs(PV_dot_s - cos_c_rli) <= Real(1e-5))) return false;
   if (PV_dot_s != cos_c_rli) return true;
+  for (int i = 0; i < 3; ++i)
+    if (static_cast<Real>(static_cast<float>(PV[i])) != PV[i] ||
+        static_cast<Real>(static_cast<float>(s_dli[i])) != s_dli[i])
+      return true;
   const float in_float = static_cast<float>(PV.x) * static_cast<float>(s_dli.x) +
                          static_cast<float>(PV.y) * static_cast<float>(s_dli.y) +
                          static_cast<float>(PV.z) * static_cast<float>(s_dli.z);

@@ -53,6 +53,20 @@ TEST_CASE("spot: cutoff 0 lights exactly the axis", "[lighting][spot]") {
   GLC_CHECK_VALUE(spot_at(spot_draw(0, 0), {0.001, 0, 0}), 0.0, 0.0, "2.14.1 off the axis");
 }
 
+TEST_CASE("spot: a tie on the edge is decided only where every float GL meets it",
+          "[lighting][spot]") {
+  // Axis-aligned unit vectors meet cos 0 = 1 exactly in any binary arithmetic: the spec's >=
+  // decides, inside. (0.6, 0, 0.8) . (0.6, 0, 0.8) is 1 in double and, from the components
+  // rounded to float, in float too, but 0.6 and 0.8 are no floats: a GL that computed them in
+  // float from a rotation may land a rounding either side, so the vertex is undefined.
+  const RVec3<double> axis(0, 0, -1), tilted(0.6, 0, 0.8);
+  CHECK(glm::dot(tilted, tilted) == 1.0);
+  CHECK_FALSE(spot_edge_uncertain(1.0, 1.0, axis, axis));
+  CHECK(spot_edge_uncertain(1.0, 1.0, tilted, tilted));
+  CHECK(spot_edge_uncertain(1.0 - 1e-6, 1.0, axis, axis));  // within 1e-5, not on it
+  CHECK_FALSE(spot_edge_uncertain(1.0 - 1e-4, 1.0, axis, axis));
+}
+
 TEST_CASE("spot: cutoff 90 is a half space, its edge inside", "[lighting][spot]") {
   // Vertex (5, 0, 5) is level with the light: P_pli V = (1, 0, 0), dot 0 = cos 90, inside; with
   // exponent 0 the factor is 0^0, undefined in the spec, taken as 1 and flagged.
