@@ -32,15 +32,21 @@ struct ModelledDeviations {
   // with front (0.1, 0.2, 0.3) and back (0.7, 0.6, 0.5) materials, for the ambient, diffuse and
   // specular products alike. Recorded in cases/two_side/back_material_second_draw.yaml.
   bool per_vertex_back_material = false;
+  // With a GLSL program, on a draw whose material Mesa takes per vertex (uniform_material_draws),
+  // the built-in material uniforms (gl_FrontMaterial, gl_BackMaterial and the products and scene
+  // colour built from them) still hold the previous draw's material: the draw is lit with that.
+  // Recorded in cases/builtins/material_second_draw.yaml (glsl-gouraud, glsl-phong and
+  // glsl-phong-builtins, measured on Mesa 22.3.6 llvmpipe).
+  bool previous_draw_material = false;
   // The draws whose material Mesa holds as uniforms: draw i when bit i is set (draws past 63
   // follow bit 63); the others take it per vertex. zero_shininess_lit applies to the former,
-  // per_vertex_back_material to the latter. Measured: through glBegin/glEnd, with glMaterial sent
-  // before every draw as the replay does, a later draw may take the material per vertex, because
-  // a glMaterial that reaches Mesa while the previous draw's vertices are still buffered becomes
-  // a vertex attribute (and the material a per-vertex input of the state key,
-  // check_active_shininess); two quads drawn one after the other show it on the second
-  // (extremes/shininess_0_spot_two_draws, two_side/back_material_second_draw), a sphere then a
-  // triangle on neither. Client arrays, buffer objects and display lists hold it as uniforms on
+  // per_vertex_back_material and previous_draw_material to the latter. Measured: through
+  // glBegin/glEnd, with glMaterial sent before every draw as the replay does, a later draw may take
+  // the material per vertex, because a glMaterial that reaches Mesa while the previous draw's
+  // vertices are still buffered becomes a vertex attribute (and the material a per-vertex input of
+  // the state key, check_active_shininess); two quads drawn one after the other show it on the
+  // second (extremes/shininess_0_spot_two_draws, two_side/back_material_second_draw), a sphere then
+  // a triangle on neither. Client arrays, buffer objects and display lists hold it as uniforms on
   // every draw.
   unsigned long long uniform_material_draws = ~0ull;
 
@@ -53,7 +59,7 @@ struct ModelledDeviations {
 
   bool any() const {
     return vp_from_undivided_vertex || strict_spot_cone || zero_shininess_lit ||
-           unsnapped_shared_edge_crack || per_vertex_back_material;
+           unsnapped_shared_edge_crack || per_vertex_back_material || previous_draw_material;
   }
   bool operator==(const ModelledDeviations&) const = default;
 };

@@ -289,9 +289,17 @@ RenderTarget<Real> render_in(const Scene& scene, const RenderOptions& options, b
   // takes it per vertex (modelled_deviations.h, uniform_material_draws).
   RenderOptions uniform = options, per_vertex = options;
   uniform.deviations.per_vertex_back_material = false;
+  uniform.deviations.previous_draw_material = false;
   per_vertex.deviations.zero_shininess_lit = false;
   for (std::size_t i = 0; i < scene.draws.size(); ++i) {
     const bool in = (options.deviations.uniform_material_draws >> std::min<std::size_t>(i, 63)) & 1;
+    if (!in && i > 0 && options.deviations.previous_draw_material) {
+      Draw lagging = scene.draws[i];  // lit with the previous draw's material
+      lagging.state.front_material = scene.draws[i - 1].state.front_material;
+      lagging.state.back_material = scene.draws[i - 1].state.back_material;
+      DrawRenderer<Real>(lagging, scene, per_vertex, fb).run();
+      continue;
+    }
     DrawRenderer<Real>(scene.draws[i], scene, in ? uniform : per_vertex, fb).run();
   }
   return fb;

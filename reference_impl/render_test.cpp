@@ -579,5 +579,33 @@ TEST_CASE("a centre on a shared, continuously shaded edge stays defined without 
   CHECK(crack.undefined_mask[crack.index(21, 50)] == 0);
 }
 
+TEST_CASE("previous_draw_material lights a per-vertex draw with the previous draw's material",
+          "[render]") {
+  // cases/builtins/material_second_draw.yaml: two quads, the second with a specular material.
+  // Under the model (GLSL programs on Mesa, a draw that takes the material per vertex) the
+  // second is lit as if its material were the first's; on draws Mesa holds as uniforms, and
+  // without the model, the picture is the spec's.
+  Scene s = empty_scene(32, 16);
+  for (double x0 : {-0.9, 0.1}) {
+    Draw d = draw_of(Primitive::quads, {vtx(x0, -0.8, 0), vtx(x0 + 0.8, -0.8, 0),
+                                        vtx(x0 + 0.8, 0.8, 0), vtx(x0, 0.8, 0)});
+    d.state.enable.lighting = true;
+    d.state.lights[0].enabled = true;
+    s.draws.push_back(d);
+  }
+  s.draws[1].state.front_material.specular = {1, 1, 0, 1};
+  Scene lagging = s;
+  lagging.draws[1].state.front_material = s.draws[0].state.front_material;
+  RenderOptions o;
+  o.deviations.previous_draw_material = true;
+  o.deviations.uniform_material_draws = 1;  // draw 0 uniform, draw 1 per vertex
+  const Image modelled = render(s, o);
+  CHECK(modelled.rgba8 == render(lagging).rgba8);
+  CHECK(modelled.rgba8 != render(s).rgba8);
+  CHECK(px(modelled, 24, 8)[0] == 214);
+  o.deviations.uniform_material_draws = ~0ull;
+  CHECK(render(s, o).rgba8 == render(s).rgba8);
+}
+
 }  // namespace
 }  // namespace glc

@@ -236,10 +236,11 @@ enables, shading, facing, primitives, meshes, transforms and projections, mixing
 with the spec's boundary values), renders each on the reference and on every pair `run`
 compares, with the comparer's rules, and runs the built-in state probe where a GLSL backend is
 compared. Scenes whose picture the spec leaves open (a non-convex polygon, a clipped smooth
-one) are not judged. A fixed-function Mesa disagreement that the reference reproduces with
-Mesa's modelled deviations (the zero-shininess LIT, the strict spot cone, VP from the undivided
-vertex), or a built-ins backend's that the probe's recorded deviations account for, is counted
-as explained. Each other disagreement is minimized (draws, lights, vertices and state keys
+one) are not judged. A Mesa disagreement that the reference reproduces with Mesa's modelled
+deviations (the zero-shininess LIT, the strict spot cone, VP from the undivided vertex,
+softpipe's shared-edge crack, the per-vertex back material, and for the GLSL programs the
+previous draw's material), or a built-ins backend's that the probe's recorded deviations
+account for, is counted as explained. Each other disagreement is minimized (draws, lights, vertices and state keys
 dropped, numbers rounded, the image shrunk, the same pair still failing and still unexplained)
 and grouped by signature: the pair and the state keys the minimizer could not remove. Findings
 that are a deviation recorded in the suite (expect.known_deviations) are counted apart. See

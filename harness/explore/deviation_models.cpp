@@ -23,6 +23,9 @@ const std::vector<DeviationModel>& deviation_models() {
       {"per-vertex-back-material",
        {"two_side/back_material_second_draw"},
        {.per_vertex_back_material = true}},
+      {"previous-draw-material",
+       {"builtins/material_second_draw"},
+       {.previous_draw_material = true}},
   };
   return models;
 }
@@ -35,6 +38,7 @@ ModelledDeviations deviations_for(const std::vector<const DeviationModel*>& mode
     all.zero_shininess_lit |= m->deviations.zero_shininess_lit;
     all.unsnapped_shared_edge_crack |= m->deviations.unsnapped_shared_edge_crack;
     all.per_vertex_back_material |= m->deviations.per_vertex_back_material;
+    all.previous_draw_material |= m->deviations.previous_draw_material;
   }
   return all;
 }
@@ -75,18 +79,17 @@ std::vector<std::vector<const DeviationModel*>> model_sets(
   return sets;
 }
 
-const DeviationModel* model_with(bool ModelledDeviations::*flag) {
-  for (const DeviationModel& m : deviation_models())
-    if (m.deviations.*flag) return &m;
-  return nullptr;
-}
-
-// Whether a model can change the pair's reference at all: the crack only without snapping,
-// per-vertex-back-material only on draws outside uniform_material_draws (`every_draw_uniform`).
-bool can_change(const DeviationModel& m, const CheckPair& pair, bool every_draw_uniform) {
+// Whether a model can change the pair's reference at all: previous-draw-material is a GLSL
+// program's, the others the fixed function's; the crack only without snapping;
+// per-vertex-back-material and previous-draw-material only on draws outside
+// uniform_material_draws (`every_draw_uniform`).
+bool can_change(const DeviationModel& m, const CheckPair& pair, BackendKind kind,
+                bool every_draw_uniform) {
+  if ((kind == BackendKind::glsl) != m.deviations.previous_draw_material) return false;
   if (m.deviations.unsnapped_shared_edge_crack)
     return pair.expected.coverage_profile().subpixel_bits == 0;
-  if (m.deviations.per_vertex_back_material) return !every_draw_uniform;
+  if (m.deviations.per_vertex_back_material || m.deviations.previous_draw_material)
+    return !every_draw_uniform;
   return true;
 }
 
@@ -96,7 +99,7 @@ std::vector<const DeviationModel*> explaining_models(Oracle& oracle, const Loade
                                                      const Disagreement& d,
                                                      unsigned long long* draws) {
   const CatalogRow* row = find_backend(d.pair.actual.backend);
-  if (!row || row->kind != BackendKind::mesa_fixed_function || d.kind != "image" || !d.actual_image)
+  if (!row || row->kind == BackendKind::reference || d.kind != "image" || !d.actual_image)
     return {};
   const std::optional<SubmitName> submit = parse_submit_name(d.pair.actual.backend);
   const bool immediate = !submit || submit->path == SubmitPath::immediate;
@@ -109,9 +112,10 @@ std::vector<const DeviationModel*> explaining_models(Oracle& oracle, const Loade
   };
   std::vector<const DeviationModel*> uniform_models, all_models;
   for (const DeviationModel& m : deviation_models()) {
-    if (can_change(m, d.pair, true)) uniform_models.push_back(&m);
-    if (can_change(m, d.pair, false)) all_models.push_back(&m);
+    if (can_change(m, d.pair, row->kind, true)) uniform_models.push_back(&m);
+    if (can_change(m, d.pair, row->kind, false)) all_models.push_back(&m);
   }
+  if (all_models.empty()) return {};
   const std::vector<std::vector<const DeviationModel*>> sets = model_sets(uniform_models);
   const std::optional<Image> every_draw =
       oracle.render_expected_with(loaded, d.pair, deviations_for(uniform_models));
@@ -132,10 +136,10 @@ std::vector<const DeviationModel*> explaining_models(Oracle& oracle, const Loade
     per_vertex.uniform_material_draws = 0;
     const std::optional<Image> none_uniform =
         oracle.render_expected_with(loaded, d.pair, per_vertex);
-    const std::vector<std::vector<const DeviationModel*>> tries = {
-        all_models,
-        {model_with(&ModelledDeviations::zero_shininess_lit)},
-        {model_with(&ModelledDeviations::per_vertex_back_material)}};
+    std::vector<std::vector<const DeviationModel*>> tries = {all_models};
+    for (const DeviationModel* m : all_models)
+      if (m->deviations.zero_shininess_lit || m->deviations.per_vertex_back_material)
+        tries.push_back({m});
     if (none_uniform && none_uniform->rgba8 != every_draw->rgba8)
       for (const unsigned long long m : draw_subsets(loaded.scene.draws.size())) {
         mask = m;

@@ -29,12 +29,15 @@ CheckPair pair_for(const std::string& actual) {
 }
 
 // The drivers a model's record shows it on: the crack is softpipe's (llvmpipe snaps, and draws
-// the pixel), the lighting deviations are every fixed-function driver's.
+// the pixel), the lighting deviations are every fixed-function driver's, the lagging material
+// the GLSL programs'.
 std::vector<std::string> backends_showing(const DeviationModel& model) {
   if (model.deviations.unsnapped_shared_edge_crack)
     return {"osmesa-softpipe", "osmesa-softpipe@arrays", "osmesa-softpipe@vbo"};
   if (model.deviations.per_vertex_back_material)  // a per-vertex material: glBegin/glEnd only
     return {"osmesa", "osmesa-softpipe", "egl"};
+  if (model.deviations.previous_draw_material)  // the GLSL programs' material uniforms
+    return {"glsl-gouraud", "glsl-phong", "glsl-phong-builtins"};
   return {"osmesa", "osmesa-softpipe", "egl@arrays"};
 }
 
@@ -56,9 +59,11 @@ TEST_CASE("every modelled deviation reproduces the driver on its recorded case")
         CHECK(explained.front()->name == model.name);
         // The two-draw records hold the material as uniforms at the first draw only, through
         // glBegin/glEnd only.
+        const std::optional<SubmitName> submit = parse_submit_name(backend);
         const bool first_only = (record == "extremes/shininess_0_spot_two_draws" ||
-                                 record == "two_side/back_material_second_draw") &&
-                                parse_submit_name(backend)->path == SubmitPath::immediate;
+                                 record == "two_side/back_material_second_draw" ||
+                                 record == "builtins/material_second_draw") &&
+                                (!submit || submit->path == SubmitPath::immediate);
         CHECK(draws == (first_only ? 1ull : ~0ull));
         ModelledDeviations flags = deviations_for({&model});
         flags.uniform_material_draws = draws;
