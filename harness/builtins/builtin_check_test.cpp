@@ -177,6 +177,22 @@ TEST_CASE("a sometimes record explains only the value it says the GL reads", "[b
   }
 }
 
+TEST_CASE("a lagging light product keeps the material's alpha, as Mesa stores it",
+          "[builtins][check]") {
+  // Light 0 of diffuse alpha 0: the spec's d_cm * d_cli at draw 1 is (1, 0.6, 0.2, 0). A GL
+  // that shows both recorded deviations reads the glMaterial diffuse times the light's colour
+  // with the material's alpha, (0.8, 0.8, 0.8, 1): known, not an unexplained mismatch.
+  Scene scene = unchanged_color_scene();
+  for (Draw& d : scene.draws) d.state.lights[0].diffuse = {1, 1, 1, 0};
+  BuiltinReadback readback = spec_readback(scene);
+  readback.draws[1][index_of("gl_FrontLightProduct[0].diffuse")] = {0.8f, 0.8f, 0.8f, 1.0f};
+  const BuiltinCheck check = check_builtin_state(scene, readback);
+  INFO(mismatch_list(check));
+  CHECK(check.mismatches.empty());
+  REQUIRE(check.known.size() == 1u);
+  CHECK(check.known[0].deviation == "mesa-color-material-not-reapplied");
+}
+
 TEST_CASE("a product off by a lot is the one unexplained mismatch, naming member and draw",
           "[builtins][check]") {
   const Scene scene = two_draw_scene();

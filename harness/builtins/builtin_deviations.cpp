@@ -85,10 +85,24 @@ bool color_material_not_reapplied(const BuiltinMember& member, const Scene& scen
   return expected_member(member, d).value != untracked_member(member, d).value;
 }
 
-std::optional<ExpectedMember> color_material_glmaterial_value(const BuiltinMember& member,
-                                                              const Scene& scene,
-                                                              std::size_t draw) {
-  return untracked_member(member, scene.draws[draw]);
+// The material member a light product multiplies: gl_FrontMaterial.diffuse for
+// gl_FrontLightProduct[i].diffuse; nullopt for any other member.
+std::optional<BuiltinMember> material_of_light_product(const BuiltinMember& member) {
+  using Q = BuiltinQuantity;
+  BuiltinMember material = member;
+  switch (member.quantity) {
+    case Q::light_product_ambient:
+      material.quantity = Q::material_ambient;
+      return material;
+    case Q::light_product_diffuse:
+      material.quantity = Q::material_diffuse;
+      return material;
+    case Q::light_product_specular:
+      material.quantity = Q::material_specular;
+      return material;
+    default:
+      return std::nullopt;
+  }
 }
 
 // Mesa's gl_FrontLightProduct[i] and gl_BackLightProduct[i] hold the product of the light's and
@@ -97,23 +111,21 @@ std::optional<ExpectedMember> color_material_glmaterial_value(const BuiltinMembe
 // not 1 (and the material's is not 0).
 bool light_product_alpha_is_materials(const BuiltinMember& member, const Scene& scene,
                                       std::size_t draw) {
-  using Q = BuiltinQuantity;
-  BuiltinMember material = member;
-  switch (member.quantity) {
-    case Q::light_product_ambient:
-      material.quantity = Q::material_ambient;
-      break;
-    case Q::light_product_diffuse:
-      material.quantity = Q::material_diffuse;
-      break;
-    case Q::light_product_specular:
-      material.quantity = Q::material_specular;
-      break;
-    default:
-      return false;
-  }
+  const std::optional<BuiltinMember> material = material_of_light_product(member);
+  if (!material) return false;
   const Draw& d = scene.draws[draw];
-  return expected_member(member, d).value.a != expected_member(material, d).value.a;
+  return expected_member(member, d).value.a != expected_member(*material, d).value.a;
+}
+
+// The glMaterial value, with a light product's alpha the material's as Mesa stores it
+// (mesa-light-product-alpha, which holds in the same draw).
+std::optional<ExpectedMember> color_material_glmaterial_value(const BuiltinMember& member,
+                                                              const Scene& scene,
+                                                              std::size_t draw) {
+  ExpectedMember e = untracked_member(member, scene.draws[draw]);
+  if (const std::optional<BuiltinMember> material = material_of_light_product(member))
+    e.value.a = untracked_member(*material, scene.draws[draw]).value.a;
+  return e;
 }
 
 constexpr std::array<BuiltinDeviation, 4> kDeviations = {{
