@@ -3,6 +3,8 @@
 #include <cmath>
 #include <vector>
 
+#include "reference_impl/primitive_assembly.h"
+
 namespace glc {
 namespace {
 
@@ -38,6 +40,29 @@ bool convex_or_empty(const std::vector<glm::dvec2>& p) {
   return std::abs(std::abs(winding) - 2 * 3.141592653589793) < 1e-6;
 }
 
+// Within float rounding of a near or far clip plane: |z_c -+ w_c| <= 2^-20 |w_c|, far above
+// double's rounding and just above float's (2^-24 per operation, a few operations).
+bool on_z_plane(const glm::dvec4& c, double side) {
+  return std::abs(c.z - side * c.w) <= std::ldexp(std::abs(c.w), -20);
+}
+
+// Whether some triangle of the draw lies in the near or the far clip plane: spec 2.12 keeps a
+// point on the boundary of the clip volume, so in exact arithmetic the face is drawn, but a GL
+// computes z_c and w_c in its own precision and puts it on either side (measured: a cube of
+// size 2 with its back face at the near plane of an ortho projection, z_eye = -1 = -near, is
+// drawn by every Mesa path and clipped by the reference, whose double z_c came out below -w_c).
+bool face_in_z_plane(const Draw& draw, const std::vector<glm::dvec4>& clip) {
+  for (const AssembledTriangle& t :
+       assemble(draw.primitive, static_cast<int>(clip.size()), QuadDiagonal::v0_v2))
+    for (const double side : {-1.0, 1.0}) {
+      bool all = true;
+      for (const int i : t.vertices)
+        all = all && on_z_plane(clip[static_cast<std::size_t>(i)], side);
+      if (all) return true;
+    }
+  return false;
+}
+
 }  // namespace
 
 std::string open_polygon_reason(const Scene& scene) {
@@ -46,9 +71,11 @@ std::string open_polygon_reason(const Scene& scene) {
     const glm::dmat4 clip_from_object = draw.projection * draw.modelview;
     std::vector<glm::dvec2> window;
     std::vector<bool> outside;  // beyond the clip volume (spec 2.12)
+    std::vector<glm::dvec4> clip;
     bool behind = false;
     for (const Vertex& v : draw.vertices) {
       const glm::dvec4 c = clip_from_object * v.position;
+      clip.push_back(c);
       behind = behind || c.w <= 0;
       outside.push_back(!(std::abs(c.x) <= c.w && std::abs(c.y) <= c.w && std::abs(c.z) <= c.w));
       // Window x and y up to the viewport's scale, which keeps convexity as long as the
@@ -56,6 +83,8 @@ std::string open_polygon_reason(const Scene& scene) {
       window.push_back(c.w > 0 ? glm::dvec2(c.x / c.w * scene.width, c.y / c.w * scene.height)
                                : glm::dvec2(0));
     }
+    if (face_in_z_plane(draw, clip))
+      return "draw " + std::to_string(d) + ": a face lies in the near or far clip plane";
     std::vector<std::vector<glm::dvec2>> polygons;
     bool clipped = false;  // some polygon has a vertex outside the clip volume
     const std::size_t n = window.size();

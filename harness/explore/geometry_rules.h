@@ -6,7 +6,9 @@
 // inside of such a polygon take any convex combination of its vertices' values: the reference
 // models each driver's split of a whole one (reference_impl/coverage_profile.h), not how a
 // driver triangulates what clipping leaves of a smooth-shaded one, so those are not judged
-// either. The generator and the minimizer both consult this rule.
+// either. Nor is a face that lies in the near or far clip plane, which spec 2.12 keeps but a GL
+// computing in its own precision may clip. The generator and the minimizer both consult this
+// rule.
 #pragma once
 
 #include <string>
@@ -15,9 +17,10 @@
 
 namespace glc {
 
-// Why some polygon of more than three vertices is not convex in window space (zero-area ones
-// aside, which draw nothing), or has a vertex at clip w <= 0, where window space is not
-// defined before clipping, or is smooth-shaded and clipped; empty when none is.
+// Why some face lies in the near or far clip plane, or some polygon of more than three
+// vertices is not convex in window space (zero-area ones aside, which draw nothing), or has a
+// vertex at clip w <= 0, where window space is not defined before clipping, or is
+// smooth-shaded and clipped; empty when none is.
 std::string open_polygon_reason(const Scene& scene);
 
 }  // namespace glc

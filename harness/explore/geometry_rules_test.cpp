@@ -36,5 +36,20 @@ TEST_CASE("a non-convex quad is left open") {
   CHECK(open_polygon_reason(s).find("not convex") != std::string::npos);
 }
 
+TEST_CASE("a face in the near clip plane is left open, one just inside it is judged") {
+  // Ortho near 1, far 26 and a face at z_eye = -1: z_c = -w_c in exact arithmetic.
+  Scene s = quad_scene(0.5, ShadeModel::flat);
+  s.draws[0].projection = glm::dmat4(1.0);
+  s.draws[0].projection[2][2] = -2.0 / 25;
+  s.draws[0].projection[3][2] = -27.0 / 25;
+  for (Vertex& v : s.draws[0].vertices) v.position.z = -1;
+  CHECK(open_polygon_reason(s).find("clip plane") != std::string::npos);
+  for (Vertex& v : s.draws[0].vertices) v.position.z = -1.01;
+  CHECK(open_polygon_reason(s).empty());
+  // One vertex in the plane and the others inside: the face is clipped at most along an edge.
+  s.draws[0].vertices[0].position.z = -1;
+  CHECK(open_polygon_reason(s).empty());
+}
+
 }  // namespace
 }  // namespace glc
