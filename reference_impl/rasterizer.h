@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 
 #include "reference_impl/coverage_profile.h"
 
@@ -37,6 +38,20 @@ double snap(Real c, const CoverageProfile& profile) {
 template <typename Real>
 GridPoint snap_point(Real x, Real y, const CoverageProfile& profile) {
   return {snap(x, profile), snap(y, profile)};
+}
+
+// The grid point a snapping profile rounds c to the other way, when (c - o) 2^bits lies within
+// `slack` grid units of a half step: a GL that computes window positions in float may land on
+// either side of it. Nothing when the profile does not snap or the rounding is clear.
+template <typename Real>
+std::optional<double> other_snap(Real c, const CoverageProfile& profile, double slack) {
+  if (profile.subpixel_bits == 0) return std::nullopt;
+  const double offset = profile.snap_at_pixel_centre_offset ? 0.5 : 0.0;
+  const double scaled = (static_cast<double>(c) - offset) * std::ldexp(1.0, profile.subpixel_bits);
+  const double below = std::floor(scaled);
+  if (!(std::abs(scaled - below - 0.5) <= slack)) return std::nullopt;
+  const double chosen = snap(c, profile);
+  return chosen == below ? below + 1 : below;
 }
 
 // Pixel centres on the grid, and grid points back in window coordinates.

@@ -175,17 +175,71 @@ class DrawRenderer {
     std::array<GridPoint, 3> grid;
     for (int i = 0; i < 3; ++i) grid[i] = snap_point(tri[i]->x, tri[i]->y, profile);
     const TriangleCoverage coverage(grid, profile);
-    if (coverage.empty()) return;
+    const SnapUncertainty uncertain(tri, grid, profile, fb_.width, fb_.height);
+    if (coverage.empty()) {
+      uncertain.mark(coverage, fb_.width, fb_.height, fb_.undefined);
+      return;
+    }
     const std::array<const std::array<Real, kMaxVaryings>*, 3> varyings = {
         &tri[0]->varyings, &tri[1]->varyings, &tri[2]->varyings};
     edges_.add_triangle(grid, varyings, w.front, w.flat_color);
-    if (fast_) {
+    if (fast_)
       fast_->draw({tri, w.back_colors, w.flat_color, w.flat_undefined, w.current_color}, coverage);
-      return;
-    }
-    rasterize_triangle(coverage, fb_.width, fb_.height,
-                       [&](int x, int y) { fragment(tri, w, x, y); });
+    else
+      rasterize_triangle(coverage, fb_.width, fb_.height,
+                         [&](int x, int y) { fragment(tri, w, x, y); });
+    uncertain.mark(coverage, fb_.width, fb_.height, fb_.undefined);
   }
+
+  // The vertex coordinates a snapping profile may round either way (other_snap), and the pixels
+  // whose coverage the other rounding changes: those are undefined, after the triangle's own
+  // fragments are written. The slack is 2^-20 of the framebuffer's larger side, in pixels: a few
+  // float ulps of a window position (measured: a vertex 8.7e-7 px from a half step of llvmpipe's
+  // 1/256 grid, snapped by llvmpipe the other way than the reference, moved an edge across a
+  // pixel centre; seed 2027, scene 18867).
+  struct SnapUncertainty {
+    std::vector<std::array<GridPoint, 3>> alternatives;
+    CoverageProfile profile;
+
+    SnapUncertainty(const std::array<const WindowVertex<Real>*, 3>& tri,
+                    const std::array<GridPoint, 3>& grid, const CoverageProfile& p, int width,
+                    int height)
+        : profile(p) {
+      if (p.subpixel_bits == 0) return;
+      const double slack =
+          std::ldexp(static_cast<double>(std::max({width, height, 1})), p.subpixel_bits - 20);
+      for (int i = 0; i < 3; ++i)
+        for (const bool is_y : {false, true})
+          if (const std::optional<double> other =
+                  other_snap(is_y ? tri[i]->y : tri[i]->x, p, slack);
+              other && alternatives.size() < 6) {
+            std::array<GridPoint, 3> alt = grid;
+            (is_y ? alt[i].y : alt[i].x) = *other;
+            alternatives.push_back(alt);
+          }
+    }
+
+    void mark(const TriangleCoverage& coverage, int width, int height,
+              std::vector<std::uint8_t>& undefined) const {
+      for (const std::array<GridPoint, 3>& alt : alternatives) {
+        const TriangleCoverage other(alt, profile);
+        PixelBox box = coverage.bounds(width, height);
+        const PixelBox b = other.bounds(width, height);
+        if (coverage.empty()) box = b;
+        if (!other.empty()) {
+          box.x0 = std::min(box.x0, b.x0);
+          box.y0 = std::min(box.y0, b.y0);
+          box.x1 = std::max(box.x1, b.x1);
+          box.y1 = std::max(box.y1, b.y1);
+        }
+        for (int y = box.y0; y <= box.y1; ++y)
+          for (int x = box.x0; x <= box.x1; ++x)
+            if ((!coverage.empty() && coverage.covers(x, y)) !=
+                (!other.empty() && other.covers(x, y)))
+              undefined[static_cast<std::size_t>(y) * width + x] = 1;
+      }
+    }
+  };
 
   // Per-fragment operations: interpolation (spec 3.5.1), shading, colour sum (3.9), depth test
   // (4.1.6), write.

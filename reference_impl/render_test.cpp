@@ -607,5 +607,29 @@ TEST_CASE("previous_draw_material lights a per-vertex draw with the previous dra
   CHECK(render(s, o).rgba8 == render(s).rgba8);
 }
 
+TEST_CASE("a vertex a GL may snap either way leaves the pixels it moves across undefined",
+          "[render]") {
+  // On 32 x 32, a vertical left edge at window x = 10.5 + 1/512: (x - 1/2) 256 = 2560.5, a half
+  // step of llvmpipe's grid, which a float GL may round to 2560 (the edge through pixel 10's
+  // centre) or 2561. The pixels of column 10 along the edge are undefined, column 11 is not;
+  // with the edge 0.3/256 off the half step the rounding is clear and nothing is.
+  for (const double offset : {1.0 / 512, 0.3 / 256}) {
+    const double x = (10.5 + offset) / 16 - 1;
+    Scene s = empty_scene(32, 32);
+    s.draws.push_back(
+        draw_of(Primitive::triangles, {vtx(x, -0.75, 0), vtx(0.75, 0, 0), vtx(x, 0.75, 0)}));
+    for (RenderPath path : {RenderPath::fast, RenderPath::straightforward}) {
+      RenderOptions o;
+      o.path = path;
+      const Image im = render(s, o);
+      INFO("offset " << offset << " path " << int(path));
+      const bool half_step = offset == 1.0 / 512;
+      CHECK(im.undefined_mask[im.index(10, 16)] == (half_step ? 1 : 0));
+      CHECK(im.undefined_mask[im.index(11, 16)] == 0);
+      CHECK(im.undefined_mask[im.index(9, 16)] == 0);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace glc
