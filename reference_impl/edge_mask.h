@@ -88,6 +88,17 @@ class DrawEdges {
     }
   }
 
+  // Sets undefined for the pixel centres within coverage_tie_radius() of the segment a-b (window
+  // coordinates), for a profile that does not snap: where a polygon's existence is a coin flip,
+  // an unsnapped float rasterizer may produce the centres on its edges.
+  static void mark_segment_ties(const CoverageProfile& p, double ax, double ay, double bx,
+                                double by, int width, int height,
+                                std::vector<std::uint8_t>& undefined) {
+    if (p.subpixel_bits != 0) return;
+    mark_near_segment_by_rows(ax, ay, bx, by, width, height, undefined,
+                              coverage_tie_radius(width, height));
+  }
+
   // How far from an edge a pixel centre counts as on it without snapping: 128 float ulps of the
   // framebuffer's larger side (2^-16 of it), above the rounding of a float window position and
   // of an edge function evaluated at a centre, and far below a pixel (6e-4 px on 40 x 40).

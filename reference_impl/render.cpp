@@ -140,7 +140,17 @@ class DrawRenderer {
     for (const ClipVertex<Real>& c : polygon) w.vertices.push_back(to_window(c, viewport_));
     const double area = static_cast<double>(signed_area(w.vertices));
     w.front = is_front_facing(area, draw_.state.front_face);
-    if (is_culled(w.front, draw_.state.enable, draw_.state.cull_face)) return;
+    // Spec 2.14.1 takes the facing from the sign of the area. Within rounding of zero a GL
+    // computing in float may take either sign, which shows where culling or two-sided lighting
+    // depends on it: the pixels the polygon covers are undefined, drawn or culled.
+    const bool facing_open = area_within_rounding(w.vertices) &&
+                             (is_culled(true, draw_.state.enable, draw_.state.cull_face) !=
+                                  is_culled(false, draw_.state.enable, draw_.state.cull_face) ||
+                              two_side());
+    if (is_culled(w.front, draw_.state.enable, draw_.state.cull_face)) {
+      if (facing_open) mark_covered_undefined(w);
+      return;
+    }
     // Spec 2.14.1: with two-sided lighting a back-facing polygon takes the back colours.
     w.back_colors = two_side() && !w.front;
     if (flat_) {
@@ -152,6 +162,29 @@ class DrawRenderer {
     // The clipped polygon is drawn as a fan around its first vertex, as Mesa's clipper emits it.
     for (std::size_t i = 1; i + 1 < w.vertices.size(); ++i)
       rasterize({&w.vertices[0], &w.vertices[i], &w.vertices[i + 1]}, w);
+    if (facing_open) mark_covered_undefined(w);
+  }
+
+  // Sets undefined for every pixel the polygon covers, as the fan draw() rasterizes, and without
+  // snapping for the centres on its edges too (an edge-on polygon covers nothing in the
+  // reference; a float rasterizer may give it a sliver through the centres on its line: seed
+  // 2027 scene 24374, a sphere's pole triangle on softpipe).
+  void mark_covered_undefined(const WindowPolygon<Real>& w) {
+    for (std::size_t i = 0; i < w.vertices.size(); ++i) {
+      const WindowVertex<Real>& a = w.vertices[i];
+      const WindowVertex<Real>& b = w.vertices[(i + 1) % w.vertices.size()];
+      DrawEdges<Real>::mark_segment_ties(
+          options_.coverage, static_cast<double>(a.x), static_cast<double>(a.y),
+          static_cast<double>(b.x), static_cast<double>(b.y), fb_.width, fb_.height, fb_.undefined);
+    }
+    for (std::size_t i = 1; i + 1 < w.vertices.size(); ++i) {
+      std::array<GridPoint, 3> grid;
+      const std::array<const WindowVertex<Real>*, 3> tri = {&w.vertices[0], &w.vertices[i],
+                                                            &w.vertices[i + 1]};
+      for (int k = 0; k < 3; ++k) grid[k] = snap_point(tri[k]->x, tri[k]->y, options_.coverage);
+      rasterize_triangle(TriangleCoverage(grid, options_.coverage), fb_.width, fb_.height,
+                         [&](int x, int y) { fb_.undefined[fb_.index(x, y)] = 1; });
+    }
   }
 
   // The current colour of vertex i as a per-fragment shader carries it in gl_FrontColor: clamped

@@ -631,5 +631,27 @@ TEST_CASE("a vertex a GL may snap either way leaves the pixels it moves across u
   }
 }
 
+TEST_CASE("an edge-on polygon whose facing matters leaves the centres on its line undefined",
+          "[render]") {
+  // A triangle with vertices on the line x = y of window space (32 x 32): zero area, so spec
+  // 2.14.1's facing is the sign of a rounding. With glCullFace(GL_FRONT) a float GL may keep it
+  // as a sliver through the centres on the line, which softpipe, rasterizing unsnapped, then
+  // produces; without culling (or two-sided lighting) its facing changes nothing.
+  Scene s = empty_scene(32, 32);
+  s.draws.push_back(
+      draw_of(Primitive::triangles, {vtx(-0.75, -0.75, 0), vtx(0.5, 0.5, 0), vtx(0.25, 0.25, 0)}));
+  RenderOptions o;
+  o.coverage = CoverageProfile::softpipe();
+  CHECK(render(s, o).undefined_mask[16 * 32 + 16] == 0);
+  s.draws[0].state.enable.cull_face = true;
+  s.draws[0].state.cull_face = Face::front;
+  for (RenderPath path : {RenderPath::fast, RenderPath::straightforward}) {
+    o.path = path;
+    const Image im = render(s, o);
+    CHECK(im.undefined_mask[im.index(16, 16)] == 1);  // centre (16.5, 16.5) on the line
+    CHECK(im.undefined_mask[im.index(17, 16)] == 0);
+  }
+}
+
 }  // namespace
 }  // namespace glc
