@@ -117,7 +117,7 @@ void FastFragments<Real>::flush(const FastTriangle<Real>& t) {
     if (draw_.depth_test) {
       const std::uint32_t z =
           depth24(la[i] * a.z + lb[i] * b.z + lc[i] * c.z, draw_.depth_rounding);
-      tie = depth_tie(z, target_.depth[p]);
+      tie = depth_tie(z, target_.depth[p]) || target_.depth_open[p] != 0;
       if (!depth_test_less(z, target_.depth[p])) {
         if (tie) target_.undefined[p] = 1;  // as render.cpp: a GL may have kept it
         continue;

@@ -93,8 +93,16 @@ class DrawRenderer {
     for (const AssembledTriangle& t : assemble(draw_.primitive, int(eye_.size()), diagonal))
       draw(t);
     edges_.mark(options_.coverage, fb_.width, fb_.height, fb_.edge, fast_.has_value());
-    edges_.mark_coverage_ties(options_.coverage, fb_.width, fb_.height, fb_.undefined,
-                              options_.deviations.unsnapped_shared_edge_crack);
+    for (std::vector<std::uint8_t>* open : open_masks())
+      edges_.mark_coverage_ties(options_.coverage, fb_.width, fb_.height, *open,
+                                options_.deviations.unsnapped_shared_edge_crack);
+  }
+
+  // Where this draw's coverage is open: the undefined mask, and the pixels whose depth it may
+  // have written when the depth test is on (RenderTarget::depth_open).
+  std::vector<std::vector<std::uint8_t>*> open_masks() {
+    if (!draw_.state.enable.depth_test) return {&fb_.undefined};
+    return {&fb_.undefined, &fb_.depth_open};
   }
 
  private:
@@ -170,20 +178,22 @@ class DrawRenderer {
   // reference; a float rasterizer may give it a sliver through the centres on its line: seed
   // 2027 scene 24374, a sphere's pole triangle on softpipe).
   void mark_covered_undefined(const WindowPolygon<Real>& w) {
-    for (std::size_t i = 0; i < w.vertices.size(); ++i) {
-      const WindowVertex<Real>& a = w.vertices[i];
-      const WindowVertex<Real>& b = w.vertices[(i + 1) % w.vertices.size()];
-      DrawEdges<Real>::mark_segment_ties(
-          options_.coverage, static_cast<double>(a.x), static_cast<double>(a.y),
-          static_cast<double>(b.x), static_cast<double>(b.y), fb_.width, fb_.height, fb_.undefined);
-    }
-    for (std::size_t i = 1; i + 1 < w.vertices.size(); ++i) {
-      std::array<GridPoint, 3> grid;
-      const std::array<const WindowVertex<Real>*, 3> tri = {&w.vertices[0], &w.vertices[i],
-                                                            &w.vertices[i + 1]};
-      for (int k = 0; k < 3; ++k) grid[k] = snap_point(tri[k]->x, tri[k]->y, options_.coverage);
-      rasterize_triangle(TriangleCoverage(grid, options_.coverage), fb_.width, fb_.height,
-                         [&](int x, int y) { fb_.undefined[fb_.index(x, y)] = 1; });
+    for (std::vector<std::uint8_t>* open : open_masks()) {
+      for (std::size_t i = 0; i < w.vertices.size(); ++i) {
+        const WindowVertex<Real>& a = w.vertices[i];
+        const WindowVertex<Real>& b = w.vertices[(i + 1) % w.vertices.size()];
+        DrawEdges<Real>::mark_segment_ties(options_.coverage, static_cast<double>(a.x),
+                                           static_cast<double>(a.y), static_cast<double>(b.x),
+                                           static_cast<double>(b.y), fb_.width, fb_.height, *open);
+      }
+      for (std::size_t i = 1; i + 1 < w.vertices.size(); ++i) {
+        std::array<GridPoint, 3> grid;
+        const std::array<const WindowVertex<Real>*, 3> tri = {&w.vertices[0], &w.vertices[i],
+                                                              &w.vertices[i + 1]};
+        for (int k = 0; k < 3; ++k) grid[k] = snap_point(tri[k]->x, tri[k]->y, options_.coverage);
+        rasterize_triangle(TriangleCoverage(grid, options_.coverage), fb_.width, fb_.height,
+                           [&](int x, int y) { (*open)[fb_.index(x, y)] = 1; });
+      }
     }
   }
 
@@ -210,7 +220,8 @@ class DrawRenderer {
     const TriangleCoverage coverage(grid, profile);
     const SnapUncertainty uncertain(tri, grid, profile, fb_.width, fb_.height);
     if (coverage.empty()) {
-      uncertain.mark(coverage, fb_.width, fb_.height, fb_.undefined);
+      for (std::vector<std::uint8_t>* open : open_masks())
+        uncertain.mark(coverage, fb_.width, fb_.height, *open);
       return;
     }
     const std::array<const std::array<Real, kMaxVaryings>*, 3> varyings = {
@@ -221,7 +232,8 @@ class DrawRenderer {
     else
       rasterize_triangle(coverage, fb_.width, fb_.height,
                          [&](int x, int y) { fragment(tri, w, x, y); });
-    uncertain.mark(coverage, fb_.width, fb_.height, fb_.undefined);
+    for (std::vector<std::uint8_t>* open : open_masks())
+      uncertain.mark(coverage, fb_.width, fb_.height, *open);
   }
 
   // The vertex coordinates a snapping profile may round either way (other_snap), and the pixels
@@ -284,7 +296,7 @@ class DrawRenderer {
     if (draw_.state.enable.depth_test) {
       const std::uint32_t z =
           to_depth24(interpolate_depth(tri, abc), options_.coverage.depth_rounding);
-      tie = depth_tie(z, fb_.depth[at]);
+      tie = depth_tie(z, fb_.depth[at]) || fb_.depth_open[at] != 0;
       if (!depth_test_less(z, fb_.depth[at])) {
         if (tie) fb_.undefined[at] = 1;  // a GL may have kept this fragment
         return;

@@ -27,6 +27,9 @@ struct RenderTarget {
   std::vector<std::uint32_t> depth;
   std::vector<std::uint8_t> undefined;
   std::vector<std::uint8_t> edge;
+  // Where a fragment whose coverage the spec leaves open may have written depth: a later depth
+  // test against it is a tie (fragment.h depth_tie), its outcome undefined.
+  std::vector<std::uint8_t> depth_open;
 
   // glClear of colour and depth (spec 4.2.3): the clear colour clamped to [0, 1], the clear
   // depth converted as window z is (spec 2.11.1).
@@ -47,6 +50,7 @@ struct RenderTarget {
     depth.assign(n, to_depth24(static_cast<Real>(scene.clear_depth), profile.depth_rounding));
     undefined.assign(n, 0);
     edge.assign(n, 0);
+    depth_open.assign(n, 0);
   }
   std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * width + x; }
 };

@@ -653,5 +653,34 @@ TEST_CASE("an edge-on polygon whose facing matters leaves the centres on its lin
   }
 }
 
+TEST_CASE("a depth test against a fragment that may not exist is undefined", "[render]") {
+  // The edge-on triangle of the test above, under glCullFace(GL_FRONT) and the depth test, in
+  // front of a quad drawn after it: where a float GL may have kept the sliver, it also wrote its
+  // depth and hid the quad, so the quad's fragments there are undefined too; elsewhere the quad
+  // is drawn and defined.
+  Scene s = empty_scene(32, 32);
+  Draw sliver = draw_of(Primitive::triangles,
+                        {vtx(-0.75, -0.75, -0.5), vtx(0.5, 0.5, -0.5), vtx(0.25, 0.25, -0.5)});
+  Draw quad = draw_of(Primitive::quads, {vtx(-0.9, -0.9, 0.5), vtx(0.9, -0.9, 0.5),
+                                         vtx(0.9, 0.9, 0.5), vtx(-0.9, 0.9, 0.5)});
+  for (Draw* d : {&sliver, &quad}) {
+    d->state.enable.cull_face = true;
+    d->state.cull_face = Face::front;
+    d->state.front_face = FrontFace::cw;  // the quad, counter-clockwise, is back-facing: kept
+    d->state.enable.depth_test = true;
+  }
+  s.draws = {sliver, quad};
+  RenderOptions o;
+  o.coverage = CoverageProfile::softpipe();
+  for (RenderPath path : {RenderPath::fast, RenderPath::straightforward}) {
+    o.path = path;
+    const Image im = render(s, o);
+    INFO("path " << int(path));
+    CHECK(px(im, 17, 16)[0] == 255);  // the quad
+    CHECK(im.undefined_mask[im.index(17, 16)] == 0);
+    CHECK(im.undefined_mask[im.index(16, 16)] == 1);  // on the sliver's line
+  }
+}
+
 }  // namespace
 }  // namespace glc
