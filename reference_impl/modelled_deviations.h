@@ -34,7 +34,9 @@ struct ModelledDeviations {
   bool per_vertex_back_material = false;
   // With a GLSL program, on a draw whose material Mesa takes per vertex (uniform_material_draws),
   // the built-in material uniforms (gl_FrontMaterial, gl_BackMaterial and the products and scene
-  // colour built from them) still hold the previous draw's material: the draw is lit with that.
+  // colour built from them) still hold the material of the last draw before it whose material
+  // differs (draws of one state, such as a mesh's parts, reach Mesa as one buffer): the draw is
+  // lit with that.
   // Recorded in cases/builtins/material_second_draw.yaml (glsl-gouraud, glsl-phong and
   // glsl-phong-builtins, measured on Mesa 22.3.6 llvmpipe).
   bool previous_draw_material = false;

@@ -377,6 +377,26 @@ Image to_image(RenderTarget<Real>&& fb) {
 }
 
 // The fast path keeps the colours converted when only the image is wanted.
+bool same_material(const Material& a, const Material& b) {
+  return a.ambient == b.ambient && a.diffuse == b.diffuse && a.specular == b.specular &&
+         a.emission == b.emission && a.shininess == b.shininess;
+}
+
+// For previous_draw_material: the last draw before draw i whose material differs from draw i's.
+// Draws with the same state (the parts of one mesh) reach Mesa as one buffer, so the material
+// uniforms lag behind the whole run, not one draw (measured: a triangle then a sphere of six
+// strips, every strip lit with the triangle's ambient on the three GLSL programs, seed 2028).
+const Draw* last_other_material(const Scene& scene, std::size_t i) {
+  const FixedFunctionState& s = scene.draws[i].state;
+  for (std::size_t j = i; j-- > 0;) {
+    const FixedFunctionState& t = scene.draws[j].state;
+    if (!same_material(t.front_material, s.front_material) ||
+        !same_material(t.back_material, s.back_material))
+      return &scene.draws[j];
+  }
+  return nullptr;
+}
+
 template <typename Real>
 RenderTarget<Real> render_in(const Scene& scene, const RenderOptions& options, bool want_colors) {
   const KeptColor kept =
@@ -392,10 +412,12 @@ RenderTarget<Real> render_in(const Scene& scene, const RenderOptions& options, b
   per_vertex.deviations.zero_shininess_lit = false;
   for (std::size_t i = 0; i < scene.draws.size(); ++i) {
     const bool in = (options.deviations.uniform_material_draws >> std::min<std::size_t>(i, 63)) & 1;
-    if (!in && i > 0 && options.deviations.previous_draw_material) {
-      Draw lagging = scene.draws[i];  // lit with the previous draw's material
-      lagging.state.front_material = scene.draws[i - 1].state.front_material;
-      lagging.state.back_material = scene.draws[i - 1].state.back_material;
+    if (const Draw* before = !in && options.deviations.previous_draw_material
+                                 ? last_other_material(scene, i)
+                                 : nullptr) {
+      Draw lagging = scene.draws[i];  // lit with the material of the last draw before its run
+      lagging.state.front_material = before->state.front_material;
+      lagging.state.back_material = before->state.back_material;
       DrawRenderer<Real>(lagging, scene, per_vertex, fb).run();
       continue;
     }

@@ -605,6 +605,15 @@ TEST_CASE("previous_draw_material lights a per-vertex draw with the previous dra
   CHECK(px(modelled, 24, 8)[0] == 214);
   o.deviations.uniform_material_draws = ~0ull;
   CHECK(render(s, o).rgba8 == render(s).rgba8);
+  // A third draw with the second's material (a mesh's next part) lags behind the whole run:
+  // lit with the first draw's material too.
+  Draw third = s.draws[1];
+  for (Vertex& v : third.vertices) v.position.y -= 0.05;
+  s.draws.push_back(third);
+  lagging.draws.push_back(third);
+  lagging.draws[2].state.front_material = s.draws[0].state.front_material;
+  o.deviations.uniform_material_draws = 1;
+  CHECK(render(s, o).rgba8 == render(lagging).rgba8);
 }
 
 TEST_CASE("a vertex a GL may snap either way leaves the pixels it moves across undefined",
