@@ -107,15 +107,23 @@ BuiltinCheck check_builtin_state(const Scene& scene, const BuiltinReadback& read
           if (e.bound[k] > 0)
             stats.max_bound_used =
                 std::max(stats.max_bound_used, std::abs(got[k] - e.value[k]) / e.bound[k]);
-      const BuiltinDeviation* deviation = predicted_deviation(member, scene, d);
+      const std::vector<const BuiltinDeviation*> predicted = predicted_deviations(member, scene, d);
       if (ok) {
         ++check.matched;
-        if (deviation && !deviation->sometimes) stale.insert(std::string(deviation->id));
+        for (const BuiltinDeviation* p : predicted)
+          if (!p->sometimes) stale.insert(std::string(p->id));
         continue;
       }
-      if (deviation && deviation->deviant) {
-        const std::optional<ExpectedMember> shown = deviation->deviant(member, scene, d);
-        if (shown && !within(*shown, as_compared(*shown, texel), compared)) deviation = nullptr;
+      // The first record that explains the value read: one without a deviant value explains
+      // any, one with it only that value.
+      const BuiltinDeviation* deviation = nullptr;
+      for (const BuiltinDeviation* p : predicted) {
+        const std::optional<ExpectedMember> shown =
+            p->deviant ? p->deviant(member, scene, d) : std::nullopt;
+        if (!shown || within(*shown, as_compared(*shown, texel), compared)) {
+          deviation = p;
+          break;
+        }
       }
       BuiltinMismatch m;
       m.draw = static_cast<int>(d);

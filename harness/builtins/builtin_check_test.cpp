@@ -193,6 +193,22 @@ TEST_CASE("a lagging light product keeps the material's alpha, as Mesa stores it
   CHECK(check.known[0].deviation == "mesa-color-material-not-reapplied");
 }
 
+TEST_CASE("where colour material was applied after all, the product's alpha is the other record",
+          "[builtins][check]") {
+  // The scene above: the GL applied the colour (the spec's red, green and blue) and stored the
+  // material's alpha, (1, 0.6, 0.2, 1): not the colour-material record's glMaterial value, but
+  // mesa-light-product-alpha's.
+  Scene scene = unchanged_color_scene();
+  for (Draw& d : scene.draws) d.state.lights[0].diffuse = {1, 1, 1, 0};
+  BuiltinReadback readback = spec_readback(scene);
+  readback.draws[1][index_of("gl_FrontLightProduct[0].diffuse")] = {1.0f, 0.6f, 0.2f, 1.0f};
+  const BuiltinCheck check = check_builtin_state(scene, readback);
+  INFO(mismatch_list(check));
+  CHECK(check.mismatches.empty());
+  REQUIRE(check.known.size() == 1u);
+  CHECK(check.known[0].deviation == "mesa-light-product-alpha");
+}
+
 TEST_CASE("a product off by a lot is the one unexplained mismatch, naming member and draw",
           "[builtins][check]") {
   const Scene scene = two_draw_scene();

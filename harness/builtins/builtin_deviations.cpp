@@ -117,6 +117,17 @@ bool light_product_alpha_is_materials(const BuiltinMember& member, const Scene& 
   return expected_member(member, d).value.a != expected_member(*material, d).value.a;
 }
 
+// The spec's light product with the material's alpha, as Mesa stores it.
+std::optional<ExpectedMember> light_product_with_materials_alpha(const BuiltinMember& member,
+                                                                 const Scene& scene,
+                                                                 std::size_t draw) {
+  const std::optional<BuiltinMember> material = material_of_light_product(member);
+  if (!material) return std::nullopt;
+  ExpectedMember e = expected_member(member, scene.draws[draw]);
+  e.value.a = expected_member(*material, scene.draws[draw]).value.a;
+  return e;
+}
+
 // The glMaterial value, with a light product's alpha the material's as Mesa stores it
 // (mesa-light-product-alpha, which holds in the same draw).
 std::optional<ExpectedMember> color_material_glmaterial_value(const BuiltinMember& member,
@@ -181,16 +192,18 @@ constexpr std::array<BuiltinDeviation, 4> kDeviations = {{
                  "src/mesa/program/prog_statevars.c, STATE_LIGHTPROD: value[3] = the material "
                  "attribute's alpha",
      .case_file = "builtins/light_product_alpha.yaml",
-     .applies = light_product_alpha_is_materials},
+     .applies = light_product_alpha_is_materials,
+     .deviant = light_product_with_materials_alpha},
 }};
 
 }  // namespace
 
-const BuiltinDeviation* predicted_deviation(const BuiltinMember& member, const Scene& scene,
-                                            std::size_t draw) {
+std::vector<const BuiltinDeviation*> predicted_deviations(const BuiltinMember& member,
+                                                          const Scene& scene, std::size_t draw) {
+  std::vector<const BuiltinDeviation*> out;
   for (const BuiltinDeviation& d : kDeviations)
-    if (d.applies(member, scene, draw)) return &d;
-  return nullptr;
+    if (d.applies(member, scene, draw)) out.push_back(&d);
+  return out;
 }
 
 const BuiltinDeviation* builtin_deviations_begin() {

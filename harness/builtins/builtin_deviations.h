@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <optional>
 #include <string_view>
+#include <vector>
 
 #include "harness/builtins/builtin_expected.h"
 #include "harness/builtins/builtin_members.h"
@@ -31,9 +32,9 @@ struct BuiltinDeviation {
                                            std::size_t draw) = nullptr;
 };
 
-// The record that predicts a mismatch of `member` at that draw, or nullptr.
-const BuiltinDeviation* predicted_deviation(const BuiltinMember& member, const Scene& scene,
-                                            std::size_t draw);
+// The records that predict a mismatch of `member` at that draw, in table order.
+std::vector<const BuiltinDeviation*> predicted_deviations(const BuiltinMember& member,
+                                                          const Scene& scene, std::size_t draw);
 
 // Every record, for the documentation test.
 const BuiltinDeviation* builtin_deviations_begin();
