@@ -177,36 +177,29 @@ TEST_CASE("a sometimes record explains only the value it says the GL reads", "[b
   }
 }
 
-TEST_CASE("a lagging light product keeps the material's alpha, as Mesa stores it",
+TEST_CASE("a light product with the material's alpha is the record that predicts its colour",
           "[builtins][check]") {
-  // Light 0 of diffuse alpha 0: the spec's d_cm * d_cli at draw 1 is (1, 0.6, 0.2, 0). A GL
-  // that shows both recorded deviations reads the glMaterial diffuse times the light's colour
-  // with the material's alpha, (0.8, 0.8, 0.8, 1): known, not an unexplained mismatch.
-  Scene scene = unchanged_color_scene();
-  for (Draw& d : scene.draws) d.state.lights[0].diffuse = {1, 1, 1, 0};
-  BuiltinReadback readback = spec_readback(scene);
-  readback.draws[1][index_of("gl_FrontLightProduct[0].diffuse")] = {0.8f, 0.8f, 0.8f, 1.0f};
-  const BuiltinCheck check = check_builtin_state(scene, readback);
-  INFO(mismatch_list(check));
-  CHECK(check.mismatches.empty());
-  REQUIRE(check.known.size() == 1u);
-  CHECK(check.known[0].deviation == "mesa-color-material-not-reapplied");
-}
-
-TEST_CASE("where colour material was applied after all, the product's alpha is the other record",
-          "[builtins][check]") {
-  // The scene above: the GL applied the colour (the spec's red, green and blue) and stored the
-  // material's alpha, (1, 0.6, 0.2, 1): not the colour-material record's glMaterial value, but
-  // mesa-light-product-alpha's.
-  Scene scene = unchanged_color_scene();
-  for (Draw& d : scene.draws) d.state.lights[0].diffuse = {1, 1, 1, 0};
-  BuiltinReadback readback = spec_readback(scene);
-  readback.draws[1][index_of("gl_FrontLightProduct[0].diffuse")] = {1.0f, 0.6f, 0.2f, 1.0f};
-  const BuiltinCheck check = check_builtin_state(scene, readback);
-  INFO(mismatch_list(check));
-  CHECK(check.mismatches.empty());
-  REQUIRE(check.known.size() == 1u);
-  CHECK(check.known[0].deviation == "mesa-light-product-alpha");
+  // Light 0 of diffuse alpha 0: the spec's d_cm * d_cli at draw 1 is (1, 0.6, 0.2, 0). Mesa
+  // stores the material's alpha (mesa-light-product-alpha). A GL that also keeps the glMaterial
+  // diffuse reads (0.8, 0.8, 0.8, 1): the colour-material record's value. One that applied the
+  // colour after all reads (1, 0.6, 0.2, 1): the alpha record's. Either is known, not an
+  // unexplained mismatch.
+  struct Planting {
+    BuiltinTexel read;
+    const char* record;
+  };
+  for (const Planting& p : {Planting{{0.8f, 0.8f, 0.8f, 1.0f}, "mesa-color-material-not-reapplied"},
+                            Planting{{1.0f, 0.6f, 0.2f, 1.0f}, "mesa-light-product-alpha"}}) {
+    Scene scene = unchanged_color_scene();
+    for (Draw& d : scene.draws) d.state.lights[0].diffuse = {1, 1, 1, 0};
+    BuiltinReadback readback = spec_readback(scene);
+    readback.draws[1][index_of("gl_FrontLightProduct[0].diffuse")] = p.read;
+    const BuiltinCheck check = check_builtin_state(scene, readback);
+    INFO(p.record << "\n" << mismatch_list(check));
+    CHECK(check.mismatches.empty());
+    REQUIRE(check.known.size() == 1u);
+    CHECK(check.known[0].deviation == p.record);
+  }
 }
 
 TEST_CASE("a product off by a lot is the one unexplained mismatch, naming member and draw",
