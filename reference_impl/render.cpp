@@ -186,14 +186,11 @@ class DrawRenderer {
                                            static_cast<double>(a.y), static_cast<double>(b.x),
                                            static_cast<double>(b.y), fb_.width, fb_.height, *open);
       }
-      for (std::size_t i = 1; i + 1 < w.vertices.size(); ++i) {
-        std::array<GridPoint, 3> grid;
-        const std::array<const WindowVertex<Real>*, 3> tri = {&w.vertices[0], &w.vertices[i],
-                                                              &w.vertices[i + 1]};
-        for (int k = 0; k < 3; ++k) grid[k] = snap_point(tri[k]->x, tri[k]->y, options_.coverage);
-        rasterize_triangle(TriangleCoverage(grid, options_.coverage), fb_.width, fb_.height,
-                           [&](int x, int y) { (*open)[fb_.index(x, y)] = 1; });
-      }
+      for (std::size_t i = 1; i + 1 < w.vertices.size(); ++i)
+        rasterize_triangle(
+            TriangleCoverage(snapped({&w.vertices[0], &w.vertices[i], &w.vertices[i + 1]}),
+                             options_.coverage),
+            fb_.width, fb_.height, [&](int x, int y) { (*open)[fb_.index(x, y)] = 1; });
     }
   }
 
@@ -212,11 +209,17 @@ class DrawRenderer {
                      read4(v, back ? back_secondary : front_secondary));
   }
 
+  // A triangle's vertices on the profile's coverage grid.
+  std::array<GridPoint, 3> snapped(const std::array<const WindowVertex<Real>*, 3>& tri) const {
+    std::array<GridPoint, 3> grid;
+    for (int i = 0; i < 3; ++i) grid[i] = snap_point(tri[i]->x, tri[i]->y, options_.coverage);
+    return grid;
+  }
+
   void rasterize(const std::array<const WindowVertex<Real>*, 3>& tri,
                  const WindowPolygon<Real>& w) {
     const CoverageProfile& profile = options_.coverage;
-    std::array<GridPoint, 3> grid;
-    for (int i = 0; i < 3; ++i) grid[i] = snap_point(tri[i]->x, tri[i]->y, profile);
+    const std::array<GridPoint, 3> grid = snapped(tri);
     const TriangleCoverage coverage(grid, profile);
     const SnapUncertainty uncertain(tri, grid, profile, fb_.width, fb_.height);
     if (coverage.empty()) {
